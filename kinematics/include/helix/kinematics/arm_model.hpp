@@ -1,0 +1,52 @@
+// The immutable description of a serial arm in Product-of-Exponentials form.
+//
+// Built once at set-up (see runtime/config for the YAML loader) and never changed; every
+// algorithm takes it by const reference. The joint count N is a template parameter so that
+// nothing sized by it can allocate.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "helix/kinematics/lie_group.hpp"
+
+namespace helix {
+
+template <int N>
+using JointVector = Eigen::Matrix<double, N, 1>;
+
+template <int N>
+using Jacobian = Eigen::Matrix<double, 6, N>;
+
+template <int N>
+struct ArmModel {
+  static constexpr int kJoints = N;
+
+  std::string name;       // robot name from the model file
+  std::string tool_name;  // which of the file's tools M_home belongs to
+  Eigen::Matrix<double, 6, N> S_space;  // screw axes at home, space frame, columns [omega; v]
+  Eigen::Matrix<double, 6, N> B_body;   // the same axes in the tool frame: B_i = Ad(M^-1) S_i
+  Mat4 M_home;                          // tool pose at q = 0
+  JointVector<N> q_min_rad;
+  JointVector<N> q_max_rad;
+  JointVector<N> v_max_rad_s;
+  std::optional<JointVector<N>> a_max_rad_s2;  // acceleration limits, when the file gives them
+};
+
+// Fills B_body from S_space and M_home. Call once after setting those two.
+template <int N>
+void derive_body_screws(ArmModel<N>& model) {
+  const Mat4 M_inv = inverse_transform(model.M_home);
+  for (int i = 0; i < N; ++i) {
+    model.B_body.col(i) = adjoint_apply(M_inv, Twist(model.S_space.col(i)));
+  }
+}
+
+template <int N>
+bool within_limits(const ArmModel<N>& model, const JointVector<N>& q) {
+  return (q.array() >= model.q_min_rad.array()).all() &&
+         (q.array() <= model.q_max_rad.array()).all();
+}
+
+}  // namespace helix

@@ -1,0 +1,151 @@
+#include "robot_model_loader.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "helix/kinematics/lie_group.hpp"
+#include "yaml_reader.hpp"
+
+namespace helix::config {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+Vec3 read_vec3(const YamlField& f) {
+  const auto v = f.as_doubles(3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+// A quantity given in degrees ("<base>_deg<per_time>") or radians ("<base>_rad<per_time>"),
+// exactly one of them; per_time is "", "_s" or "_s2". Returns the key used, or "" when the
+// quantity is optional and absent.
+std::string read_angle_quantity(const YamlField& joint, const std::string& base,
+                                const std::string& per_time, size_t count,
+                                std::vector<double>& out_rad, bool required) {
+  const std::string deg_key = base + "_deg" + per_time;
+  const std::string rad_key = base + "_rad" + per_time;
+  const bool has_deg = joint.has(deg_key);
+  const bool has_rad = joint.has(rad_key);
+  if (has_deg && has_rad) joint[rad_key].fail("give either " + deg_key + " or " + rad_key + ", not both");
+  if (!has_deg && !has_rad) {
+    if (required) {
+      throw InputError(joint.file(), joint.line(), joint.path() + "." + deg_key,
+                       "missing key (or " + rad_key + ")");
+    }
+    return "";
+  }
+  const std::string key = has_deg ? deg_key : rad_key;
+  const YamlField f = joint[key];
+  const double scale = has_deg ? kDegToRad : 1.0;
+  out_rad.clear();
+  if (count == 1) {
+    out_rad.push_back(f.as_double() * scale);
+  } else {
+    for (double v : f.as_doubles(count)) out_rad.push_back(v * scale);
+  }
+  return key;
+}
+
+Mat4 read_matrix4(const YamlField& f) {
+  if (f.size() != 4) f.fail("expected 4 rows of 4 numbers");
+  Mat4 M;
+  for (size_t r = 0; r < 4; ++r) {
+    const auto row = f.at(r).as_doubles(4);
+    for (size_t c = 0; c < 4; ++c) M(static_cast<int>(r), static_cast<int>(c)) = row[c];
+  }
+  if (!is_rigid_transform(M, 1e-6)) {
+    f.fail("not a rigid transform (R must be orthonormal with det +1, last row 0 0 0 1)");
+  }
+  return M;
+}
+
+// URDF convention: fixed-axis roll-pitch-yaw, R = Rz(yaw) Ry(pitch) Rx(roll).
+Mat3 rotation_from_rpy(const Vec3& rpy) {
+  return exp3(Vec3::UnitZ() * rpy.z()) * exp3(Vec3::UnitY() * rpy.y()) *
+         exp3(Vec3::UnitX() * rpy.x());
+}
+
+JointDescription read_joint(const YamlField& j) {
+  j.expect_only_keys({"name", "type", "omega", "v", "position_limits_deg", "position_limits_rad",
+                      "velocity_limit_deg_s", "velocity_limit_rad_s", "acceleration_limit_deg_s2",
+                      "acceleration_limit_rad_s2"});
+  JointDescription out;
+  out.name = j["name"].as_string();
+  const std::string type = j.has("type") ? j["type"].as_string() : "revolute";
+  if (type != "revolute" && type != "prismatic") j["type"].fail("expected revolute or prismatic, got '" + type + "'");
+  out.revolute = type == "revolute";
+  const Vec3 omega = read_vec3(j["omega"]);
+  const Vec3 v = read_vec3(j["v"]);
+  if (out.revolute) {
+    if (std::abs(omega.norm() - 1.0) > kUnitTolerance) {
+      j["omega"].fail("omega of a revolute joint must be a unit vector (norm is " +
+                      std::to_string(omega.norm()) + ")");
+    }
+    if (std::abs(omega.dot(v)) > kOrthogonalTolerance) {
+      j["v"].fail("v must be orthogonal to omega for a revolute joint (omega . v = " +
+                  std::to_string(omega.dot(v)) + ")");
+    }
+  } else {
+    if (omega.norm() != 0.0) j["omega"].fail("omega of a prismatic joint must be zero");
+    if (std::abs(v.norm() - 1.0) > kUnitTolerance) j["v"].fail("v of a prismatic joint must be a unit vector");
+  }
+  out.screw_space << omega, v;
+
+  std::vector<double> values;
+  const std::string position_key = read_angle_quantity(j, "position_limits", "", 2, values, true);
+  out.q_min_rad = values[0];
+  out.q_max_rad = values[1];
+  if (!(out.q_min_rad < out.q_max_rad)) j[position_key].fail("min must be below max");
+  const std::string velocity_key = read_angle_quantity(j, "velocity_limit", "_s", 1, values, true);
+  out.v_max_rad_s = values[0];
+  if (!(out.v_max_rad_s > 0.0)) j[velocity_key].fail("must be positive");
+  const std::string acceleration_key = read_angle_quantity(j, "acceleration_limit", "_s2", 1, values, false);
+  if (!acceleration_key.empty()) {
+    out.a_max_rad_s2 = values[0];
+    if (!(out.a_max_rad_s2 > 0.0)) j[acceleration_key].fail("must be positive");
+  }
+  return out;
+}
+
+}  // namespace
+
+RobotDescription load_robot_model(const std::string& file) {
+  const YamlField root = YamlField::load_file(file);
+  root.expect_only_keys({"name", "home", "joints", "tools", "default_tool"});
+  RobotDescription robot;
+  robot.source = file;
+  robot.name = root["name"].as_string();
+  const Mat4 M_flange = read_matrix4(root["home"]);
+
+  const YamlField joints = root["joints"];
+  if (joints.size() == 0) joints.fail("needs at least one joint");
+  int with_acceleration = 0;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const YamlField j = joints.at(i);
+    JointDescription joint = read_joint(j);
+    if (joint.a_max_rad_s2 > 0.0) ++with_acceleration;  // optional, but all-or-nothing
+    robot.joints.push_back(joint);
+  }
+  if (with_acceleration != 0 && with_acceleration != static_cast<int>(joints.size())) {
+    joints.fail("acceleration limits must be given for every joint or for none");
+  }
+  robot.has_acceleration_limits = with_acceleration != 0;
+
+  // Tools are offsets from the flange: T_flange_tool from xyz (m) and rpy_deg.
+  const YamlField tools = root["tools"];
+  for (const std::string& name : tools.keys()) {
+    const YamlField t = tools[name];
+    t.expect_only_keys({"xyz", "rpy_deg"});
+    const Vec3 xyz = t.has("xyz") ? read_vec3(t["xyz"]) : Vec3::Zero();
+    const Vec3 rpy = t.has("rpy_deg") ? Vec3(read_vec3(t["rpy_deg"]) * kDegToRad) : Vec3::Zero();
+    robot.tools.push_back({name, compose(M_flange, make_transform(rotation_from_rpy(rpy), xyz))});
+  }
+  if (robot.tools.empty()) tools.fail("needs at least one tool");
+  robot.default_tool = root.has("default_tool") ? root["default_tool"].as_string() : robot.tools.front().name;
+  if (robot.find_tool(robot.default_tool) == nullptr) {
+    root["default_tool"].fail("no tool named '" + robot.default_tool + "'");
+  }
+  return robot;
+}
+
+}  // namespace helix::config

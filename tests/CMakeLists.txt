@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Replaces the global allocation functions of the test binaries that link it.
+add_library(helix_test_support STATIC support/allocation_counter.cpp)
+target_include_directories(helix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
+# Fixtures shared with the other sessions of this workplace: tests read them in place.
+get_filename_component(HELIX_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
+
+# helix_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, its tests registered with CTest.
+function(helix_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} helix_test_support GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HELIX_FIXTURES_DIR="${HELIX_FIXTURES_DIR}"
+    HELIX_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(area kinematics planners calibration runtime tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,81 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <numbers>
+#include <sstream>
+
+#include "config/robot_model_loader.hpp"
+
+namespace helix::cli {
+
+void add_model_options(CLI::App& app, ModelOptions& options) {
+  options.config = HELIX_DEFAULT_CONFIG;
+  app.add_option("--config", options.config, "robot model file (YAML)")->capture_default_str();
+  app.add_option("--tool", options.tool, "tool from the model file (default: the file's default_tool)");
+}
+
+RobotDescription load_model(const ModelOptions& options) { return config::load_robot_model(options.config); }
+
+void for_each_batch_line(std::istream& in, size_t expected_count, const std::string& what,
+                         const std::function<void(int, const std::vector<double>&)>& fn) {
+  std::string line;
+  int number = 0;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    ++number;
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream fields(line);
+    std::string token;
+    values.clear();
+    while (fields >> token) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
+        throw InputError("<stdin>", number, what, "not a finite number: '" + token + "'");
+      }
+      values.push_back(v);
+    }
+    if (values.empty()) continue;
+    if (values.size() != expected_count) {
+      throw InputError("<stdin>", number, what,
+                       "expected " + std::to_string(expected_count) + " numbers, got " +
+                           std::to_string(values.size()));
+    }
+    fn(number, values);
+  }
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value == 0.0 ? 0.0 : value);  // no "-0"
+  return buffer;
+}
+
+std::string join_numbers(const double* values, size_t count) {
+  std::string out;
+  for (size_t i = 0; i < count; ++i) {
+    if (i) out += ' ';
+    out += format_number(values[i]);
+  }
+  return out;
+}
+
+std::vector<double> joint_values(const std::vector<double>& given, size_t joint_count, bool degrees,
+                                 const std::string& what) {
+  if (given.size() != joint_count) {
+    throw InputError("<command line>", 0, what,
+                     "expected " + std::to_string(joint_count) + " joint values, got " +
+                         std::to_string(given.size()));
+  }
+  std::vector<double> q = given;
+  for (double& v : q) {
+    if (!std::isfinite(v)) throw InputError("<command line>", 0, what, "joint values must be finite");
+    if (degrees) v *= std::numbers::pi / 180.0;
+  }
+  return q;
+}
+
+}  // namespace helix::cli

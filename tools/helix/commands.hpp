@@ -1,0 +1,10 @@
+// One registration function per subcommand; each adds its CLI11 subcommand and callback.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace helix::cli {
+
+void register_kin_command(CLI::App& app);
+
+}  // namespace helix::cli

@@ -1,0 +1,24 @@
+// helix: the offline tool (kinematics, IK, calibration, plots) on the same math core as helixd.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "helix/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"helix: kinematics, inverse kinematics, calibration and plots for serial arms"};
+  app.require_subcommand(1);
+  helix::cli::register_kin_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const helix::InputError& e) {
+    std::cerr << "helix: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "helix: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
