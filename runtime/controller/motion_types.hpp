@@ -1,0 +1,86 @@
+// The plain data the controller exchanges with the outside world (DDS bridge, script runner,
+// tests). Fixed-size so they can cross the lock-free queues without allocating; the DDS bridge
+// converts them to and from the generated IDL types, which never reach the controller.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace helix::runtime {
+
+inline constexpr int kMaxJoints = 8;   // joint count of the largest arm a sample can carry
+inline constexpr int kMaxWalls = 8;    // virtual walls per move_point request
+inline constexpr int kReasonLength = 160;
+
+using Reason = std::array<char, kReasonLength>;  // NUL-terminated text
+
+enum class RequestKind : uint8_t { kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover };
+enum class IkMethod : uint8_t { kNewton, kTranspose, kRedundancy, kDls, kBest };
+
+struct Wall {
+  std::array<double, 3> normal{};  // allowed side: normal . (p - point) >= 0
+  std::array<double, 3> point{};
+};
+
+struct MotionRequest {
+  uint32_t id = 0;
+  RequestKind kind = RequestKind::kHold;
+  uint8_t joint_count = 0;                    // move_joints: length of q_target
+  std::array<double, kMaxJoints> q_target{};  // move_joints, rad
+  double speed_scale = 1.0;                   // (0, 1], fraction of the velocity limits
+  std::array<double, 16> T_target{};          // move_pose, row-major 4x4
+  IkMethod ik_method = IkMethod::kBest;       // move_pose
+  std::array<double, 3> p_goal{};             // move_point, m
+  bool keep_axis = false;                     // move_point
+  uint8_t wall_count = 0;
+  std::array<Wall, kMaxWalls> walls{};
+};
+
+enum class ReplyKind : uint8_t { kAccepted, kRejected, kCompleted, kFailed };
+
+struct MotionReply {
+  uint32_t request_id = 0;
+  ReplyKind kind = ReplyKind::kAccepted;
+  Reason reason{};
+};
+
+enum class ControllerState : uint8_t { kIdle, kMoving, kHolding, kFault };
+
+struct JointStateSample {
+  uint64_t sequence = 0;
+  double time_s = 0.0;
+  uint8_t joint_count = 0;
+  std::array<double, kMaxJoints> q{};
+  std::array<double, kMaxJoints> dq{};
+};
+
+struct JointCommandSample {
+  uint64_t sequence = 0;
+  double time_s = 0.0;
+  uint8_t joint_count = 0;
+  std::array<double, kMaxJoints> q{};
+  std::array<double, kMaxJoints> dq{};
+};
+
+struct LoopStatistics {
+  uint64_t ticks = 0;
+  uint64_t overruns = 0;
+  double wakeup_latency_p50_us = 0.0;
+  double wakeup_latency_p99_us = 0.0;
+  double wakeup_latency_max_us = 0.0;
+  double compute_p50_us = 0.0;
+  double compute_p99_us = 0.0;
+  double compute_max_us = 0.0;
+};
+
+struct ControllerStatus {
+  uint64_t sequence = 0;
+  double time_s = 0.0;
+  ControllerState state = ControllerState::kIdle;
+  uint32_t active_request_id = 0;  // 0: none
+  double distance_to_go = 0.0;     // rad (joint moves) or m (point moves)
+  Reason fault_reason{};
+  LoopStatistics loop;
+};
+
+}  // namespace helix::runtime
