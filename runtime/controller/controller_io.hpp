@@ -1,0 +1,25 @@
+// The seam between the control loop and whatever feeds it requests and takes its output:
+// the script runner in deterministic (--sim-time) runs, the DDS bridge in real runs, fakes in
+// tests. Every method is called from the loop thread once per tick at most and must be
+// real-time safe: no allocation, no lock a non-loop thread can hold, no I/O (the DDS bridge
+// implements them with lock-free SPSC queues drained by its own thread).
+#pragma once
+
+#include "controller/motion_types.hpp"
+
+namespace helix::runtime {
+
+class ControllerIo {
+ public:
+  virtual ~ControllerIo() = default;
+  // Next pending request, if any; false when none is waiting.
+  virtual bool poll_request(MotionRequest& request) = 0;
+  virtual void publish_reply(const MotionReply& reply) = 0;
+  // Every tick.
+  virtual void publish_joint_state(const JointStateSample& state) = 0;
+  virtual void publish_joint_command(const JointCommandSample& command) = 0;
+  // At the status rate (a few tens of Hz).
+  virtual void publish_status(const ControllerStatus& status) = 0;
+};
+
+}  // namespace helix::runtime
