@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  helix default DDS participant profile: every participant (helixd, helixctl, the simulated
+  driver, the tests) talks UDP on 127.0.0.1 only, with no multicast at all.
+  - useBuiltinTransports=false: the builtin UDP transport would announce on 239.255.0.1.
+  - one UDPv4 transport whitelisted to 127.0.0.1;
+  - discovery (metatraffic) unicast on 127.0.0.1, no port: ports follow the domain id and the
+    participant id (7400 + 250 * domain + 10 + 2 * participant);
+  - initial peers 127.0.0.1, no port: pings participant ids 0 .. maxInitialPeersRange - 1 on
+    this host, so up to 16 helix processes find each other in one domain.
+  Code must create participants FROM this profile (create_participant_with_profile); a QoS
+  built in code ignores it and multicasts.
+  For a network of hosts, see the README: put this host's address in the whitelist and the
+  metatraffic locator, and list the other hosts as initial peers.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>helix_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>16</maxInitialPeersRange>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="helix_loopback" is_default_profile="true">
+      <rtps>
+        <name>helix</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>helix_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

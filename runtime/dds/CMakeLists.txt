@@ -1,0 +1,51 @@
+# DDS: C++ types generated from idl/ by fastddsgen at build time, and the bridge between the
+# control loop and Fast DDS (participant from an XML profile, topics under a prefix, lock-free
+# queues to a DDS thread). Only helixd, helixctl, the simulated driver and their tests link it.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Boost REQUIRED)  # header-only: boost::lockfree
+find_package(Threads REQUIRED)
+find_program(HELIX_FASTDDSGEN fastddsgen REQUIRED)
+
+set(helix_idl_types JointState JointCommand ControllerStatus MotionRequest MotionReply)
+set(helix_idl_dir ${PROJECT_SOURCE_DIR}/idl)
+set(helix_idl_out ${CMAKE_CURRENT_BINARY_DIR}/generated/helix/msg)
+set(helix_idl_files "")
+set(helix_idl_sources "")
+foreach(type ${helix_idl_types})
+  list(APPEND helix_idl_files ${helix_idl_dir}/${type}.idl)
+  list(APPEND helix_idl_sources
+    ${helix_idl_out}/${type}.h ${helix_idl_out}/${type}.cxx
+    ${helix_idl_out}/${type}PubSubTypes.h ${helix_idl_out}/${type}PubSubTypes.cxx)
+endforeach()
+
+# One fastddsgen run for all files: the JVM start-up dominates its time.
+add_custom_command(
+  OUTPUT ${helix_idl_sources}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${helix_idl_out}
+  COMMAND ${HELIX_FASTDDSGEN} -replace -d ${helix_idl_out} ${helix_idl_files}
+  DEPENDS ${helix_idl_files}
+  COMMENT "fastddsgen: C++ types from idl/*.idl"
+  VERBATIM)
+
+add_library(helix_dds_types STATIC ${helix_idl_sources})
+add_library(helix::dds_types ALIAS helix_dds_types)
+# Included as <helix/msg/JointState.h>; SYSTEM so generated code is not held to -Werror.
+target_include_directories(helix_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(helix_dds_types PRIVATE ${helix_idl_out})
+target_compile_options(helix_dds_types PRIVATE -w)
+target_link_libraries(helix_dds_types PUBLIC fastcdr fastrtps)
+
+add_library(helix_dds STATIC
+  dds_settings.cpp
+  pump_thread.cpp
+  dds_participant.cpp
+  qos.cpp
+  conversions.cpp
+  dds_controller_io.cpp
+  dds_arm_backend.cpp)
+add_library(helix::dds ALIAS helix_dds)
+target_include_directories(helix_dds PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(helix_dds PUBLIC helix_dds_types helix::config Boost::headers Threads::Threads)
+target_compile_definitions(helix_dds PUBLIC
+  HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")

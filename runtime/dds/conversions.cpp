@@ -1,0 +1,280 @@
+#include "dds/conversions.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <type_traits>
+
+namespace helix::dds {
+
+namespace {
+
+using runtime::kMaxJoints;
+using runtime::kMaxWalls;
+
+static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::JointState{}.q())>> == kMaxJoints);
+static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.q_target())>> == kMaxJoints);
+static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.walls())>> == kMaxWalls);
+
+constexpr int kRequestKindCount = 6;
+constexpr int kIkMethodCount = 5;
+constexpr const char* kIkMethodNames[kIkMethodCount] = {"newton", "transpose", "redundancy",
+                                                        "dls", "best"};
+
+template <typename Sample, typename Idl>
+void stream_to_idl(const Sample& in, uint64_t stamp_ns, Idl& out) {
+  out.sequence_number(in.sequence);
+  out.time_s(in.time_s);
+  out.stamp_monotonic_ns(stamp_ns);
+  out.joint_count(in.joint_count);
+  out.q() = in.q;
+  out.dq() = in.dq;
+}
+
+template <typename Idl, typename Sample>
+bool stream_from_idl(const Idl& in, Sample& out) {
+  if (in.joint_count() > kMaxJoints) return false;
+  out.sequence = in.sequence_number();
+  out.time_s = in.time_s();
+  out.joint_count = in.joint_count();
+  out.q = in.q();
+  out.dq = in.dq();
+  return true;
+}
+
+bool finite_all(const double* values, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (!std::isfinite(values[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void to_idl(const JointStateSample& in, uint64_t stamp_monotonic_ns, msg::JointState& out) {
+  stream_to_idl(in, stamp_monotonic_ns, out);
+}
+bool from_idl(const msg::JointState& in, JointStateSample& out) {
+  return stream_from_idl(in, out);
+}
+void to_idl(const JointCommandSample& in, uint64_t stamp_monotonic_ns, msg::JointCommand& out) {
+  stream_to_idl(in, stamp_monotonic_ns, out);
+}
+bool from_idl(const msg::JointCommand& in, JointCommandSample& out) {
+  return stream_from_idl(in, out);
+}
+
+void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
+            msg::ControllerStatus& out) {
+  out.sequence_number(in.sequence);
+  out.time_s(in.time_s);
+  out.state(static_cast<msg::ControllerState>(in.state));
+  out.active_request_id(in.active_request_id);
+  out.distance_to_go(in.distance_to_go);
+  out.fault_reason(reason_text(in.fault_reason));
+  msg::LoopStatistics& loop = out.loop();
+  loop.ticks(in.loop.ticks);
+  loop.overruns(in.loop.overruns);
+  loop.wakeup_latency_p50_us(in.loop.wakeup_latency_p50_us);
+  loop.wakeup_latency_p99_us(in.loop.wakeup_latency_p99_us);
+  loop.wakeup_latency_max_us(in.loop.wakeup_latency_max_us);
+  loop.compute_p50_us(in.loop.compute_p50_us);
+  loop.compute_p99_us(in.loop.compute_p99_us);
+  loop.compute_max_us(in.loop.compute_max_us);
+  out.dropped_samples(counters.dropped_samples);
+  out.rejected_requests(counters.rejected_requests);
+}
+
+void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters) {
+  out.sequence = in.sequence_number();
+  out.time_s = in.time_s();
+  const auto state = static_cast<uint32_t>(in.state());
+  out.state = state <= static_cast<uint32_t>(ControllerState::kFault)
+                  ? static_cast<ControllerState>(state)
+                  : ControllerState::kFault;
+  out.active_request_id = in.active_request_id();
+  out.distance_to_go = in.distance_to_go();
+  set_reason(out.fault_reason, in.fault_reason().c_str());
+  const msg::LoopStatistics& loop = in.loop();
+  out.loop.ticks = loop.ticks();
+  out.loop.overruns = loop.overruns();
+  out.loop.wakeup_latency_p50_us = loop.wakeup_latency_p50_us();
+  out.loop.wakeup_latency_p99_us = loop.wakeup_latency_p99_us();
+  out.loop.wakeup_latency_max_us = loop.wakeup_latency_max_us();
+  out.loop.compute_p50_us = loop.compute_p50_us();
+  out.loop.compute_p99_us = loop.compute_p99_us();
+  out.loop.compute_max_us = loop.compute_max_us();
+  counters.dropped_samples = in.dropped_samples();
+  counters.rejected_requests = in.rejected_requests();
+}
+
+void to_idl(const MotionReply& in, msg::MotionReply& out) {
+  out.request_id(in.request_id);
+  out.kind(static_cast<msg::ReplyKind>(in.kind));
+  out.reason(reason_text(in.reason));
+}
+
+void from_idl(const msg::MotionReply& in, MotionReply& out) {
+  out.request_id = in.request_id();
+  const auto kind = static_cast<uint32_t>(in.kind());
+  out.kind = kind <= static_cast<uint32_t>(ReplyKind::kFailed) ? static_cast<ReplyKind>(kind)
+                                                              : ReplyKind::kFailed;
+  set_reason(out.reason, in.reason().c_str());
+}
+
+void to_idl(const MotionRequest& in, msg::MotionRequest& out) {
+  out.id(in.id);
+  out.kind(static_cast<msg::RequestKind>(in.kind));
+  out.joint_count(in.joint_count);
+  out.q_target() = in.q_target;
+  out.speed_scale(in.speed_scale);
+  out.T_target() = in.T_target;
+  out.ik_method(static_cast<msg::IkMethod>(in.ik_method));
+  out.p_goal() = in.p_goal;
+  out.keep_axis(in.keep_axis);
+  out.wall_count(in.wall_count);
+  for (int i = 0; i < kMaxWalls; ++i) {
+    out.walls()[i].normal() = in.walls[i].normal;
+    out.walls()[i].point() = in.walls[i].point;
+  }
+}
+
+bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
+  const auto kind = static_cast<uint32_t>(in.kind());
+  if (kind >= kRequestKindCount) {
+    set_reason(why, "unknown request kind " + std::to_string(kind));
+    return false;
+  }
+  const auto method = static_cast<uint32_t>(in.ik_method());
+  if (method >= kIkMethodCount) {
+    set_reason(why, "unknown IK method " + std::to_string(method) +
+                        " (newton, transpose, redundancy, dls, best)");
+    return false;
+  }
+  if (in.joint_count() > kMaxJoints) {
+    set_reason(why, "joint_count " + std::to_string(in.joint_count()) + " exceeds " +
+                        std::to_string(kMaxJoints));
+    return false;
+  }
+  if (in.wall_count() > kMaxWalls) {
+    set_reason(why, "wall_count " + std::to_string(in.wall_count()) + " exceeds " +
+                        std::to_string(kMaxWalls));
+    return false;
+  }
+  out.id = in.id();
+  out.kind = static_cast<RequestKind>(kind);
+  out.joint_count = in.joint_count();
+  out.q_target = in.q_target();
+  out.speed_scale = in.speed_scale();
+  out.T_target = in.T_target();
+  out.ik_method = static_cast<IkMethod>(method);
+  out.p_goal = in.p_goal();
+  out.keep_axis = in.keep_axis();
+  out.wall_count = in.wall_count();
+  for (int i = 0; i < kMaxWalls; ++i) {
+    out.walls[i].normal = in.walls()[i].normal();
+    out.walls[i].point = in.walls()[i].point();
+  }
+  // A non-finite number must never reach the loop, whatever the kind.
+  if (!std::isfinite(out.speed_scale)) {
+    set_reason(why, "speed_scale is not finite");
+    return false;
+  }
+  switch (out.kind) {
+    case RequestKind::kMoveJoints:
+      for (int i = 0; i < out.joint_count; ++i) {
+        if (!std::isfinite(out.q_target[i])) {
+          set_reason(why, "q_target[" + std::to_string(i) + "] is not finite");
+          return false;
+        }
+      }
+      break;
+    case RequestKind::kMovePose:
+      if (!finite_all(out.T_target.data(), 16)) {
+        set_reason(why, "T_target has a non-finite entry");
+        return false;
+      }
+      break;
+    case RequestKind::kMovePoint:
+      if (!finite_all(out.p_goal.data(), 3)) {
+        set_reason(why, "p_goal is not finite");
+        return false;
+      }
+      for (int i = 0; i < out.wall_count; ++i) {
+        if (!finite_all(out.walls[i].normal.data(), 3) ||
+            !finite_all(out.walls[i].point.data(), 3)) {
+          set_reason(why, "walls[" + std::to_string(i) + "] is not finite");
+          return false;
+        }
+      }
+      break;
+    default:
+      break;
+  }
+  return true;
+}
+
+void set_reason(Reason& reason, const std::string& text) {
+  const size_t n = std::min(text.size(), reason.size() - 1);
+  std::memcpy(reason.data(), text.data(), n);
+  reason[n] = '\0';
+}
+
+std::string reason_text(const Reason& reason) {
+  return std::string(reason.data(), strnlen(reason.data(), reason.size()));
+}
+
+const char* to_string(RequestKind kind) {
+  switch (kind) {
+    case RequestKind::kMoveJoints: return "move_joints";
+    case RequestKind::kMovePose: return "move_pose";
+    case RequestKind::kMovePoint: return "move_point";
+    case RequestKind::kStop: return "stop";
+    case RequestKind::kHold: return "hold";
+    case RequestKind::kRecover: return "recover";
+  }
+  return "unknown";
+}
+
+const char* to_string(IkMethod method) {
+  const auto index = static_cast<int>(method);
+  return index >= 0 && index < kIkMethodCount ? kIkMethodNames[index] : "unknown";
+}
+
+const char* to_string(ReplyKind kind) {
+  switch (kind) {
+    case ReplyKind::kAccepted: return "accepted";
+    case ReplyKind::kRejected: return "rejected";
+    case ReplyKind::kCompleted: return "completed";
+    case ReplyKind::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+const char* to_string(ControllerState state) {
+  switch (state) {
+    case ControllerState::kIdle: return "idle";
+    case ControllerState::kMoving: return "moving";
+    case ControllerState::kHolding: return "holding";
+    case ControllerState::kFault: return "fault";
+  }
+  return "unknown";
+}
+
+bool parse_ik_method(const std::string& name, IkMethod& method) {
+  for (int i = 0; i < kIkMethodCount; ++i) {
+    if (name == kIkMethodNames[i]) {
+      method = static_cast<IkMethod>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+uint64_t monotonic_now_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<uint64_t>(now.tv_sec) * 1000000000ULL + static_cast<uint64_t>(now.tv_nsec);
+}
+
+}  // namespace helix::dds

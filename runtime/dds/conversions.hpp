@@ -1,0 +1,65 @@
+// Conversions between the controller's plain types (controller/motion_types.hpp) and the
+// types fastddsgen generates from idl/. The DDS thread and the clients use them; the loop
+// never sees a generated type. Conversions from the wire check what the plain type cannot
+// hold (counts above kMaxJoints or kMaxWalls, enum values out of range, non-finite numbers)
+// and say why; limits, joint count and reachability are the controller's to check.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "controller/motion_types.hpp"
+#include "helix/msg/ControllerStatus.h"
+#include "helix/msg/JointCommand.h"
+#include "helix/msg/JointState.h"
+#include "helix/msg/MotionReply.h"
+#include "helix/msg/MotionRequest.h"
+
+namespace helix::dds {
+
+using runtime::ControllerState;
+using runtime::ControllerStatus;
+using runtime::IkMethod;
+using runtime::JointCommandSample;
+using runtime::JointStateSample;
+using runtime::MotionReply;
+using runtime::MotionRequest;
+using runtime::Reason;
+using runtime::ReplyKind;
+using runtime::RequestKind;
+
+void to_idl(const JointStateSample& in, uint64_t stamp_monotonic_ns, msg::JointState& out);
+bool from_idl(const msg::JointState& in, JointStateSample& out);  // false: count > kMaxJoints
+void to_idl(const JointCommandSample& in, uint64_t stamp_monotonic_ns, msg::JointCommand& out);
+bool from_idl(const msg::JointCommand& in, JointCommandSample& out);
+
+struct BridgeCounters {
+  uint64_t dropped_samples = 0;
+  uint64_t rejected_requests = 0;
+};
+void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
+            msg::ControllerStatus& out);
+void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters);
+
+void to_idl(const MotionReply& in, msg::MotionReply& out);
+void from_idl(const msg::MotionReply& in, MotionReply& out);
+
+void to_idl(const MotionRequest& in, msg::MotionRequest& out);
+// false, with why filled, when the request cannot be represented or carries non-finite values.
+bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why);
+
+// NUL-terminated copy, truncated to fit.
+void set_reason(Reason& reason, const std::string& text);
+std::string reason_text(const Reason& reason);
+
+const char* to_string(RequestKind kind);
+const char* to_string(IkMethod method);
+const char* to_string(ReplyKind kind);
+const char* to_string(ControllerState state);
+// "newton", "transpose", "redundancy", "dls", "best"; false for anything else.
+bool parse_ik_method(const std::string& name, IkMethod& method);
+
+// CLOCK_MONOTONIC in ns: the stamp the latency measurements compare (same host).
+uint64_t monotonic_now_ns();
+
+}  // namespace helix::dds

@@ -1,0 +1,72 @@
+// ArmBackend for an external arm driver reached over DDS: helixd writes the limited command
+// to <prefix>/driver/joint_command every tick and reads the driver's measured state from
+// <prefix>/driver/joint_state. (Separate from helixd's own <prefix>/joint_state and
+// joint_command, which monitor the loop, so helixd never reads its own samples back.)
+// Same queue scheme as DdsControllerIo: the loop only try-pushes and try-pops.
+#pragma once
+
+#include <atomic>
+#include <boost/lockfree/spsc_queue.hpp>
+#include <memory>
+
+#include "backend/arm_backend.hpp"
+#include "dds/conversions.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds/pump_thread.hpp"
+
+namespace eprosima::fastdds::dds {
+class DataWriter;
+class DataReader;
+}  // namespace eprosima::fastdds::dds
+
+namespace helix::dds {
+
+inline constexpr const char* kDriverStateLeaf = "driver/joint_state";
+inline constexpr const char* kDriverCommandLeaf = "driver/joint_command";
+
+class DdsArmBackend final : public runtime::ArmBackend {
+ public:
+  static constexpr size_t kQueueCapacity = 64;
+
+  // Set-up; throws InputError.
+  DdsArmBackend(DdsParticipant& participant, int joint_count);
+  ~DdsArmBackend() override;
+  DdsArmBackend(const DdsArmBackend&) = delete;
+  DdsArmBackend& operator=(const DdsArmBackend&) = delete;
+
+  // ArmBackend: loop thread only, real-time safe.
+  int joint_count() const override { return joint_count_; }
+  // The newest driver sample since the last call; kNoData if none; kError if the driver
+  // reports a different joint count.
+  runtime::BackendStatus read_state(double time_s, runtime::JointStateSample& state) override;
+  runtime::BackendStatus write_command(const runtime::JointCommandSample& command) override;
+
+  uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
+
+ private:
+  template <typename T>
+  using Queue = boost::lockfree::spsc_queue<T, boost::lockfree::capacity<kQueueCapacity>>;
+  struct StampedCommand {
+    runtime::JointCommandSample sample;
+    uint64_t stamp_monotonic_ns;
+  };
+  class StateListener;
+
+  void pump();  // DDS thread
+
+  DdsParticipant& participant_;
+  int joint_count_;
+  Queue<runtime::JointStateSample> state_queue_;
+  Queue<StampedCommand> command_queue_;
+  std::atomic<uint64_t> dropped_{0};
+
+  msg::JointState state_msg_;
+  msg::JointCommand command_msg_;
+  fdds::DataWriter* command_writer_ = nullptr;
+  fdds::DataReader* state_reader_ = nullptr;
+  std::atomic<PumpThread*> wake_target_{nullptr};
+  std::unique_ptr<StateListener> state_listener_;
+  std::unique_ptr<PumpThread> thread_;
+};
+
+}  // namespace helix::dds

@@ -1,0 +1,163 @@
+#include "dds/dds_controller_io.hpp"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds/qos.hpp"
+#include "helix/input_error.hpp"
+#include "helix/msg/ControllerStatusPubSubTypes.h"
+#include "helix/msg/JointCommandPubSubTypes.h"
+#include "helix/msg/JointStatePubSubTypes.h"
+#include "helix/msg/MotionReplyPubSubTypes.h"
+#include "helix/msg/MotionRequestPubSubTypes.h"
+
+namespace helix::dds {
+
+namespace {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// The DDS thread also wakes on its own this often, so nothing waits long for a missed wake.
+constexpr std::chrono::microseconds kPumpPeriod{2000};
+
+template <typename T>
+T* checked(T* entity, const std::string& what) {
+  if (entity == nullptr) throw InputError("", 0, "dds", "Fast DDS could not create " + what);
+  return entity;
+}
+
+}  // namespace
+
+// Wakes the DDS thread when requests arrive (called on a Fast DDS receive thread).
+class DdsControllerIo::RequestListener final : public fdds::DataReaderListener {
+ public:
+  explicit RequestListener(std::atomic<PumpThread*>& thread) : thread_(thread) {}
+  void on_data_available(fdds::DataReader*) override {
+    if (PumpThread* thread = thread_.load(std::memory_order_acquire)) thread->wake();
+  }
+
+ private:
+  std::atomic<PumpThread*>& thread_;
+};
+
+DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(participant) {
+  auto& publisher = participant_.publisher();
+  state_writer_ = checked(
+      publisher.create_datawriter(&participant_.topic<msg::JointStatePubSubType>("joint_state"),
+                                  stream_writer_qos()),
+      "the joint_state writer");
+  command_writer_ = checked(publisher.create_datawriter(
+                                &participant_.topic<msg::JointCommandPubSubType>("joint_command"),
+                                stream_writer_qos()),
+                            "the joint_command writer");
+  status_writer_ = checked(
+      publisher.create_datawriter(
+          &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"),
+          stream_writer_qos()),
+      "the controller_status writer");
+  reply_writer_ = checked(
+      publisher.create_datawriter(&participant_.topic<msg::MotionReplyPubSubType>("motion_reply"),
+                                  reply_writer_qos()),
+      "the motion_reply writer");
+  request_listener_ = std::make_unique<RequestListener>(wake_target_);
+  request_reader_ = checked(participant_.subscriber().create_datareader(
+                                &participant_.topic<msg::MotionRequestPubSubType>("motion_request"),
+                                request_reader_qos(), request_listener_.get(),
+                                fdds::StatusMask::data_available()),
+                            "the motion_request reader");
+  thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
+  wake_target_.store(thread_.get(), std::memory_order_release);
+}
+
+DdsControllerIo::~DdsControllerIo() {
+  request_reader_->set_listener(nullptr);
+  wake_target_.store(nullptr, std::memory_order_release);
+  thread_->stop();
+  auto& publisher = participant_.publisher();
+  participant_.subscriber().delete_datareader(request_reader_);
+  publisher.delete_datawriter(state_writer_);
+  publisher.delete_datawriter(command_writer_);
+  publisher.delete_datawriter(status_writer_);
+  publisher.delete_datawriter(reply_writer_);
+}
+
+bool DdsControllerIo::poll_request(runtime::MotionRequest& request) {
+  return request_queue_.pop(request);
+}
+
+void DdsControllerIo::publish_reply(const runtime::MotionReply& reply) {
+  if (!reply_queue_.push(reply)) dropped_.fetch_add(1, std::memory_order_relaxed);
+  thread_->wake();
+}
+
+void DdsControllerIo::publish_joint_state(const runtime::JointStateSample& state) {
+  if (!state_queue_.push({state, monotonic_now_ns()})) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+  }
+  thread_->wake();
+}
+
+void DdsControllerIo::publish_joint_command(const runtime::JointCommandSample& command) {
+  if (!command_queue_.push({command, monotonic_now_ns()})) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+  }
+  thread_->wake();
+}
+
+void DdsControllerIo::publish_status(const runtime::ControllerStatus& status) {
+  if (!status_queue_.push(status)) dropped_.fetch_add(1, std::memory_order_relaxed);
+  thread_->wake();
+}
+
+void DdsControllerIo::reject(uint32_t request_id, const Reason& reason) {
+  rejected_.fetch_add(1, std::memory_order_relaxed);
+  MotionReply reply;
+  reply.request_id = request_id;
+  reply.kind = ReplyKind::kRejected;
+  reply.reason = reason;
+  to_idl(reply, reply_msg_);
+  reply_writer_->write(&reply_msg_);
+}
+
+void DdsControllerIo::pump() {
+  Stamped<runtime::JointStateSample> state;
+  while (state_queue_.pop(state)) {
+    to_idl(state.sample, state.stamp_monotonic_ns, state_msg_);
+    state_writer_->write(&state_msg_);
+  }
+  Stamped<runtime::JointCommandSample> command;
+  while (command_queue_.pop(command)) {
+    to_idl(command.sample, command.stamp_monotonic_ns, command_msg_);
+    command_writer_->write(&command_msg_);
+  }
+  runtime::ControllerStatus status;
+  while (status_queue_.pop(status)) {
+    to_idl(status, {dropped_samples(), rejected_requests()}, status_msg_);
+    status_writer_->write(&status_msg_);
+  }
+  runtime::MotionReply reply;
+  while (reply_queue_.pop(reply)) {
+    to_idl(reply, reply_msg_);
+    reply_writer_->write(&reply_msg_);
+  }
+  fdds::SampleInfo info;
+  while (request_reader_->take_next_sample(&request_msg_, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    runtime::MotionRequest request;
+    Reason why{};
+    if (!from_idl(request_msg_, request, why)) {
+      reject(request_msg_.id(), why);
+      continue;
+    }
+    if (!request_queue_.push(request)) {
+      Reason full{};
+      set_reason(full, "request queue full (" + std::to_string(kRequestQueueCapacity) +
+                           " requests waiting for the loop)");
+      reject(request.id, full);
+    }
+  }
+}
+
+}  // namespace helix::dds

@@ -1,0 +1,94 @@
+// ControllerIo over DDS. The loop thread and a DDS thread meet only in lock-free
+// single-producer/single-consumer queues of fixed capacity (boost::lockfree::spsc_queue):
+// the loop try-pushes its samples (a full queue drops the sample and counts it) and try-pops
+// requests; the DDS thread writes the samples to Fast DDS and feeds the request queue from
+// the motion_request reader. Requests arriving faster than the loop takes them are rejected
+// by the DDS thread ("request queue full"), so a flood never reaches the loop.
+//
+// Topics, under the participant's prefix: joint_state, joint_command (every tick),
+// controller_status, motion_reply (written here); motion_request (read here).
+#pragma once
+
+#include <atomic>
+#include <boost/lockfree/spsc_queue.hpp>
+#include <cstdint>
+#include <memory>
+
+#include "controller/controller_io.hpp"
+#include "dds/conversions.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds/pump_thread.hpp"
+
+namespace eprosima::fastdds::dds {
+class DataWriter;
+class DataReader;
+}  // namespace eprosima::fastdds::dds
+
+namespace helix::dds {
+
+class DdsControllerIo final : public runtime::ControllerIo {
+ public:
+  // Requests taken from DDS but not yet by the loop: the bound of the queue.
+  static constexpr size_t kRequestQueueCapacity = 16;
+  static constexpr size_t kStreamQueueCapacity = 64;  // joint_state, joint_command
+  static constexpr size_t kReplyQueueCapacity = 256;
+  static constexpr size_t kStatusQueueCapacity = 8;
+
+  // Set-up: creates the writers, the reader and the DDS thread; throws InputError.
+  explicit DdsControllerIo(DdsParticipant& participant);
+  ~DdsControllerIo() override;
+  DdsControllerIo(const DdsControllerIo&) = delete;
+  DdsControllerIo& operator=(const DdsControllerIo&) = delete;
+
+  // ControllerIo: loop thread only; real-time safe (no allocation, no lock, no I/O).
+  bool poll_request(runtime::MotionRequest& request) override;
+  void publish_reply(const runtime::MotionReply& reply) override;
+  void publish_joint_state(const runtime::JointStateSample& state) override;
+  void publish_joint_command(const runtime::JointCommandSample& command) override;
+  void publish_status(const runtime::ControllerStatus& status) override;
+
+  // Any thread.
+  uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
+  uint64_t rejected_requests() const { return rejected_.load(std::memory_order_relaxed); }
+
+ private:
+  template <typename Sample>
+  struct Stamped {
+    Sample sample;
+    uint64_t stamp_monotonic_ns;
+  };
+  template <typename T, size_t N>
+  using Queue = boost::lockfree::spsc_queue<T, boost::lockfree::capacity<N>>;
+
+  class RequestListener;
+
+  void pump();  // DDS thread
+  void reject(uint32_t request_id, const Reason& reason);
+
+  DdsParticipant& participant_;
+  Queue<Stamped<runtime::JointStateSample>, kStreamQueueCapacity> state_queue_;
+  Queue<Stamped<runtime::JointCommandSample>, kStreamQueueCapacity> command_queue_;
+  Queue<runtime::ControllerStatus, kStatusQueueCapacity> status_queue_;
+  Queue<runtime::MotionReply, kReplyQueueCapacity> reply_queue_;
+  Queue<runtime::MotionRequest, kRequestQueueCapacity> request_queue_;
+  std::atomic<uint64_t> dropped_{0};
+  std::atomic<uint64_t> rejected_{0};
+
+  // DDS thread only: preallocated wire samples.
+  msg::JointState state_msg_;
+  msg::JointCommand command_msg_;
+  msg::ControllerStatus status_msg_;
+  msg::MotionReply reply_msg_;
+  msg::MotionRequest request_msg_;
+
+  fdds::DataWriter* state_writer_ = nullptr;
+  fdds::DataWriter* command_writer_ = nullptr;
+  fdds::DataWriter* status_writer_ = nullptr;
+  fdds::DataWriter* reply_writer_ = nullptr;
+  fdds::DataReader* request_reader_ = nullptr;
+  std::atomic<PumpThread*> wake_target_{nullptr};  // what the reader's listener wakes
+  std::unique_ptr<RequestListener> request_listener_;
+  std::unique_ptr<PumpThread> thread_;  // last: started when everything else exists
+};
+
+}  // namespace helix::dds

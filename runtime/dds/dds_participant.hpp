@@ -1,0 +1,51 @@
+// One DDS domain participant created FROM the XML profile (a participant QoS built in code
+// would ignore the profile's transports and multicast), with one publisher, one subscriber and
+// the topics under the settings' prefix. Set-up code: throws InputError, never used in the loop.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <string>
+
+#include "dds/dds_settings.hpp"
+
+namespace helix::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class DdsParticipant {
+ public:
+  // participant_name shows in discovery (e.g. "helixd", "helixctl").
+  DdsParticipant(const DdsSettings& settings, const std::string& participant_name,
+                 fdds::DomainParticipantListener* listener = nullptr);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  const DdsSettings& settings() const { return settings_; }
+  fdds::DomainParticipant& participant() { return *participant_; }
+  fdds::Publisher& publisher() { return *publisher_; }
+  fdds::Subscriber& subscriber() { return *subscriber_; }
+
+  // The topic "<prefix>/<leaf>" of the generated type PubSubType, created on first use.
+  template <typename PubSubType>
+  fdds::Topic& topic(const std::string& leaf) {
+    fdds::TypeSupport type(new PubSubType());
+    return topic(leaf, type);
+  }
+
+ private:
+  fdds::Topic& topic(const std::string& leaf, fdds::TypeSupport type);
+
+  DdsSettings settings_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*> topics_;
+};
+
+}  // namespace helix::dds

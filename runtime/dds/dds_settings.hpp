@@ -1,0 +1,26 @@
+// Where a helix DDS participant lives: the XML profile it is created from, the domain, and the
+// prefix of every topic name. Shared by helixd, helixctl, the simulated driver and the tests.
+#pragma once
+
+#include <string>
+
+namespace helix::dds {
+
+inline constexpr const char* kDefaultProfileName = "helix_loopback";
+inline constexpr int kMaxDomainId = 232;  // UDP ports 7400 + 250 * domain must fit in 16 bits
+
+struct DdsSettings {
+  std::string profile_file = HELIX_DEFAULT_DDS_PROFILE;  // config/dds/loopback.xml
+  std::string profile_name = kDefaultProfileName;
+  int domain_id = 0;
+  std::string topic_prefix = "helix";
+};
+
+// Throws InputError naming the offending setting: domain outside 0..232, a prefix that is
+// empty, starts or ends with '/', or has characters outside [A-Za-z0-9_/], a missing profile.
+void validate(const DdsSettings& settings);
+
+// "<prefix>/<leaf>", e.g. "helix/joint_state".
+std::string topic_name(const DdsSettings& settings, const std::string& leaf);
+
+}  // namespace helix::dds

@@ -1,0 +1,91 @@
+#include "dds/qos.hpp"
+
+namespace helix::dds {
+
+namespace {
+
+using eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+
+constexpr int kRequestHistory = 1024;
+
+}  // namespace
+
+fdds::DataWriterQos stream_writer_qos() {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 1;
+  qos.endpoint().history_memory_policy = PREALLOCATED_MEMORY_MODE;  // bounded types
+  qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataReaderQos stream_reader_qos(int depth) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  qos.endpoint().history_memory_policy = PREALLOCATED_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataWriterQos request_writer_qos() {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = {1, 0};
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  qos.resource_limits().max_samples = kRequestHistory;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kRequestHistory;
+  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataReaderQos request_reader_qos() {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  qos.resource_limits().max_samples = kRequestHistory;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kRequestHistory;
+  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataWriterQos reply_writer_qos() {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kReplyHistoryDepth;
+  qos.resource_limits().max_samples = kReplyHistoryDepth;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kReplyHistoryDepth;
+  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataReaderQos reply_reader_qos() {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kReplyHistoryDepth;
+  qos.resource_limits().max_samples = kReplyHistoryDepth;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = kReplyHistoryDepth;
+  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+}  // namespace helix::dds
