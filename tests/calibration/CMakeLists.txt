@@ -1,0 +1,1 @@
+helix_add_test(calibration_registration_test SOURCES registration_test.cpp LIBS helix::calibration)
