@@ -1,7 +1,8 @@
 # Configuration loading (YAML): used by helixd and by the offline tool.
 add_library(helix_config STATIC
   config/yaml_reader.cpp
-  config/robot_model_loader.cpp)
+  config/robot_model_loader.cpp
+  config/daemon_config.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp)
@@ -10,3 +11,14 @@ target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp)
 if(HELIX_BUILD_DAEMON)
   add_subdirectory(dds)
 endif()
+
+# The control daemon's core: clocks, the fixed-rate loop, the controller and its limit
+# enforcer, the simulated arm, the script runner and CSV log of --sim-time runs.
+add_library(helix_runtime STATIC
+  clock/steady_clock.cpp
+  loop/fixed_rate_loop.cpp
+  controller/limit_enforcer.cpp
+  backend/simulated_arm.cpp)
+add_library(helix::runtime ALIAS helix_runtime)
+target_include_directories(helix_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_runtime PUBLIC helix::config)

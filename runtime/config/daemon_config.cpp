@@ -1,0 +1,163 @@
+#include "config/daemon_config.hpp"
+
+#include <filesystem>
+#include <numbers>
+
+#include "config/robot_model_loader.hpp"
+#include "config/yaml_reader.hpp"
+
+namespace helix::config {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// Paths in the file are relative to the file's own folder, so the config works from any cwd.
+std::string resolve(const std::string& config_file, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(config_file).parent_path() / path).lexically_normal().string();
+}
+
+double read_fraction(const YamlField& f) {
+  const double v = f.as_double();
+  if (!(v > 0.0 && v <= 1.0)) f.fail("must be in (0, 1], got " + f.node().Scalar());
+  return v;
+}
+
+int read_positive_int(const YamlField& f) {
+  const int v = f.as_int();
+  if (v < 1) f.fail("must be a positive integer, got " + f.node().Scalar());
+  return v;
+}
+
+void read_simulated_arm(const YamlField& s, DaemonConfig& c) {
+  s.expect_only_keys({"lag_time_constant_s", "initial_q_rad", "initial_q_deg"});
+  if (s.has("lag_time_constant_s")) {
+    const YamlField f = s["lag_time_constant_s"];
+    c.sim_lag_time_constant_s = f.as_double();
+    if (c.sim_lag_time_constant_s < 0.0) f.fail("must not be negative");
+  }
+  if (s.has("initial_q_rad") && s.has("initial_q_deg")) {
+    s["initial_q_deg"].fail("give either initial_q_rad or initial_q_deg, not both");
+  }
+  for (const char* key : {"initial_q_rad", "initial_q_deg"}) {
+    if (!s.has(key)) continue;
+    const YamlField f = s[key];
+    const double scale = std::string(key) == "initial_q_deg" ? kDegToRad : 1.0;
+    c.sim_initial_q_rad = f.as_doubles(c.robot.joints.size());
+    for (size_t i = 0; i < c.sim_initial_q_rad.size(); ++i) {
+      c.sim_initial_q_rad[i] *= scale;
+      const JointDescription& j = c.robot.joints[i];
+      if (c.sim_initial_q_rad[i] < j.q_min_rad || c.sim_initial_q_rad[i] > j.q_max_rad) {
+        f.at(i).fail("outside the position limits of joint " + j.name);
+      }
+    }
+  }
+}
+
+void read_limits(const YamlField& l, DaemonConfig& c) {
+  l.expect_only_keys({"position_margin_rad", "position_margin_deg", "velocity_fraction",
+                      "use_acceleration_limits", "acceleration_fraction"});
+  if (l.has("position_margin_rad") && l.has("position_margin_deg")) {
+    l["position_margin_deg"].fail("give either position_margin_rad or position_margin_deg, not both");
+  }
+  for (const char* key : {"position_margin_rad", "position_margin_deg"}) {
+    if (!l.has(key)) continue;
+    const YamlField f = l[key];
+    const double v = f.as_double() * (std::string(key) == "position_margin_deg" ? kDegToRad : 1.0);
+    if (v < 0.0) f.fail("must not be negative");
+    for (const JointDescription& j : c.robot.joints) {
+      if (2.0 * v >= j.q_max_rad - j.q_min_rad) f.fail("leaves no room inside the limits of joint " + j.name);
+    }
+    c.position_margin_rad = v;
+  }
+  if (l.has("velocity_fraction")) c.velocity_fraction = read_fraction(l["velocity_fraction"]);
+  if (l.has("use_acceleration_limits")) c.use_acceleration_limits = l["use_acceleration_limits"].as_bool();
+  if (l.has("acceleration_fraction")) c.acceleration_fraction = read_fraction(l["acceleration_fraction"]);
+}
+
+void read_motion(const YamlField& m, DaemonConfig& c) {
+  m.expect_only_keys({"move_acceleration_rad_s2", "completion_tolerance_rad", "settle_timeout_s",
+                      "ik_max_iterations", "point_max_iterations", "max_requests_per_tick"});
+  if (m.has("move_acceleration_rad_s2")) c.move_acceleration_rad_s2 = m["move_acceleration_rad_s2"].as_positive_double();
+  if (m.has("completion_tolerance_rad")) c.completion_tolerance_rad = m["completion_tolerance_rad"].as_positive_double();
+  if (m.has("settle_timeout_s")) c.settle_timeout_s = m["settle_timeout_s"].as_positive_double();
+  if (m.has("ik_max_iterations")) c.ik_max_iterations = read_positive_int(m["ik_max_iterations"]);
+  if (m.has("point_max_iterations")) c.point_max_iterations = read_positive_int(m["point_max_iterations"]);
+  if (m.has("max_requests_per_tick")) c.max_requests_per_tick = read_positive_int(m["max_requests_per_tick"]);
+}
+
+void read_watchdog(const YamlField& w, DaemonConfig& c) {
+  w.expect_only_keys({"max_consecutive_overruns", "stale_state_timeout_s"});
+  if (w.has("max_consecutive_overruns")) c.max_consecutive_overruns = read_positive_int(w["max_consecutive_overruns"]);
+  if (w.has("stale_state_timeout_s")) c.stale_state_timeout_s = w["stale_state_timeout_s"].as_positive_double();
+}
+
+void read_dds(const YamlField& d, DaemonConfig& c) {
+  d.expect_only_keys({"domain_id", "profile_file", "profile_name", "topic_prefix"});
+  if (d.has("domain_id")) {
+    const YamlField f = d["domain_id"];
+    c.dds.domain_id = f.as_int();
+    if (c.dds.domain_id < 0 || c.dds.domain_id > 232) f.fail("DDS domain id must be in 0..232");
+  }
+  if (d.has("profile_file")) {
+    const YamlField f = d["profile_file"];
+    c.dds.profile_file = resolve(c.source, f.as_string());
+    if (!std::filesystem::exists(c.dds.profile_file)) f.fail("no such file: " + c.dds.profile_file);
+  }
+  if (d.has("profile_name")) c.dds.profile_name = d["profile_name"].as_string();
+  if (d.has("topic_prefix")) c.dds.topic_prefix = d["topic_prefix"].as_string();
+}
+
+}  // namespace
+
+DaemonConfig load_daemon_config(const std::string& file) {
+  const YamlField root = YamlField::load_file(file);
+  root.expect_only_keys({"rate_hz", "robot_model", "tool", "backend", "simulated_arm", "limits",
+                         "motion", "watchdog", "status_rate_hz", "dds"});
+  DaemonConfig c;
+  c.source = file;
+  if (root.has("rate_hz")) {
+    const YamlField f = root["rate_hz"];
+    c.rate_hz = f.as_positive_double();
+    if (c.rate_hz < 1.0 || c.rate_hz > 10000.0) f.fail("must be in 1..10000 Hz");
+  }
+  {
+    const YamlField f = root["robot_model"];
+    c.robot_model_file = resolve(file, f.as_string());
+    if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
+    c.robot = load_robot_model(c.robot_model_file);  // its own errors name its own file
+    if (c.robot.joints.size() > 8) f.fail("helixd handles at most 8 joints");
+  }
+  if (root.has("tool")) {
+    const YamlField f = root["tool"];
+    c.tool = f.as_string();
+    if (c.robot.find_tool(c.tool) == nullptr) f.fail("the robot model has no tool named '" + c.tool + "'");
+  }
+  if (root.has("backend")) {
+    const YamlField f = root["backend"];
+    const std::string b = f.as_string();
+    if (b == "simulated") {
+      c.backend = BackendKind::kSimulated;
+    } else if (b == "external") {
+      c.backend = BackendKind::kExternal;
+    } else {
+      f.fail("expected simulated or external, got '" + b + "'");
+    }
+  }
+  if (root.has("simulated_arm")) read_simulated_arm(root["simulated_arm"], c);
+  if (root.has("limits")) read_limits(root["limits"], c);
+  if (root.has("motion")) read_motion(root["motion"], c);
+  if (root.has("watchdog")) read_watchdog(root["watchdog"], c);
+  if (root.has("status_rate_hz")) {
+    const YamlField f = root["status_rate_hz"];
+    c.status_rate_hz = f.as_positive_double();
+    if (c.status_rate_hz > c.rate_hz) f.fail("cannot exceed rate_hz");
+  }
+  if (root.has("dds")) read_dds(root["dds"], c);
+  if (c.sim_initial_q_rad.empty()) {
+    for (const JointDescription& j : c.robot.joints) c.sim_initial_q_rad.push_back(0.5 * (j.q_min_rad + j.q_max_rad));
+  }
+  return c;
+}
+
+}  // namespace helix::config

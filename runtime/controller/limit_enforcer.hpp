@@ -1,0 +1,131 @@
+// The limit enforcer: the last stage before the arm backend. Every command the controller
+// sends goes through apply(), which keeps, in this order of priority,
+//   1. the commanded position inside [q_min + margin, q_max - margin],
+//   2. the joint velocities inside the velocity limits,
+//   3. the joint accelerations inside the acceleration limits (when configured).
+// A step that is too fast (or accelerates too hard) is scaled as a whole vector, so the motion
+// keeps its direction in joint space; only the position clamp works joint by joint, and it can
+// only shorten a step, so it never breaks the velocity limit (at a position limit it may stop a
+// joint harder than the acceleration limit: the position limit wins). A joint that starts
+// outside the band (the arm was switched on there) may move back inward, never further out.
+// Real-time safe: fixed-size Eigen, no allocation, no I/O.
+#pragma once
+
+#include <optional>
+
+#include "helix/kinematics/arm_model.hpp"
+
+namespace helix::runtime {
+
+template <int N>
+struct JointLimits {
+  JointVector<N> q_min_rad;  // margin already applied
+  JointVector<N> q_max_rad;
+  JointVector<N> v_max_rad_s;
+  std::optional<JointVector<N>> a_max_rad_s2;
+
+  // From the model, with the daemon's margin and fractions.
+  static JointLimits from_model(const ArmModel<N>& model, double position_margin_rad,
+                                double velocity_fraction, bool use_acceleration,
+                                double acceleration_fraction) {
+    JointLimits l;
+    l.q_min_rad = model.q_min_rad.array() + position_margin_rad;
+    l.q_max_rad = model.q_max_rad.array() - position_margin_rad;
+    l.v_max_rad_s = model.v_max_rad_s * velocity_fraction;
+    if (use_acceleration && model.a_max_rad_s2) l.a_max_rad_s2 = *model.a_max_rad_s2 * acceleration_fraction;
+    return l;
+  }
+};
+
+struct EnforcerReport {
+  bool non_finite = false;          // the desired q had a NaN/Inf: the previous command is held
+  bool position_clamped = false;
+  bool velocity_scaled = false;
+  bool acceleration_scaled = false;
+  double velocity_scale = 1.0;      // factor applied to the step (1: untouched)
+  double acceleration_scale = 1.0;  // factor applied to the velocity change
+};
+
+template <int N>
+class LimitEnforcer {
+ public:
+  // A step exactly at a limit computes as (q + v dt - q) / dt, a few ulps off v: not a violation.
+  static constexpr double kRatioTolerance = 1e-12;
+
+  LimitEnforcer(const JointLimits<N>& limits, double period_s) : limits_(limits), dt_(period_s) {
+    q_.setZero();
+    dq_.setZero();
+  }
+
+  // At rest at q (start-up, recover).
+  void reset(const JointVector<N>& q) {
+    q_ = q;
+    dq_.setZero();
+  }
+
+  // The command for this tick toward q_desired; returns what was limited.
+  EnforcerReport apply(const JointVector<N>& q_desired, JointVector<N>& q_cmd, JointVector<N>& dq_cmd) {
+    EnforcerReport report;
+    if (!q_desired.allFinite()) {
+      report.non_finite = true;
+      q_cmd = q_;  // hold; the controller faults on the report
+      dq_.setZero();
+      dq_cmd = dq_;
+      return report;
+    }
+    JointVector<N> lo, hi;
+    position_band(lo, hi);
+    JointVector<N> q_target = q_desired.cwiseMax(lo).cwiseMin(hi);
+    report.position_clamped = (q_target.array() != q_desired.array()).any();
+
+    JointVector<N> v = (q_target - q_) / dt_;
+    const double v_ratio = (v.cwiseAbs().array() / limits_.v_max_rad_s.array()).maxCoeff();
+    if (v_ratio > 1.0 + kRatioTolerance) {
+      report.velocity_scaled = true;
+      report.velocity_scale = 1.0 / v_ratio;
+      v /= v_ratio;
+    }
+    if (limits_.a_max_rad_s2) {
+      // dq_ is within the velocity limits, and so is v: every point between them is too.
+      const JointVector<N> dv = v - dq_;
+      const double a_ratio = (dv.cwiseAbs().array() / (limits_.a_max_rad_s2->array() * dt_)).maxCoeff();
+      if (a_ratio > 1.0 + kRatioTolerance) {
+        report.acceleration_scaled = true;
+        report.acceleration_scale = 1.0 / a_ratio;
+        v = dq_ + dv / a_ratio;
+      }
+    }
+    JointVector<N> q_next = q_ + v * dt_;
+    const JointVector<N> q_band = q_next.cwiseMax(lo).cwiseMin(hi);
+    if ((q_band.array() != q_next.array()).any()) {
+      report.position_clamped = true;
+      q_next = q_band;
+    }
+    dq_ = (q_next - q_) / dt_;
+    q_ = q_next;
+    q_cmd = q_;
+    dq_cmd = dq_;
+    return report;
+  }
+
+  const JointVector<N>& last_q() const { return q_; }
+  const JointVector<N>& last_dq() const { return dq_; }
+  const JointLimits<N>& limits() const { return limits_; }
+  double period_s() const { return dt_; }
+
+ private:
+  void position_band(JointVector<N>& lo, JointVector<N>& hi) const {
+    lo = limits_.q_min_rad.cwiseMin(q_);
+    hi = limits_.q_max_rad.cwiseMax(q_);
+  }
+
+  JointLimits<N> limits_;
+  double dt_;
+  JointVector<N> q_;   // last command
+  JointVector<N> dq_;  // its velocity
+};
+
+extern template class LimitEnforcer<6>;
+extern template class LimitEnforcer<7>;
+
+}  // namespace helix::runtime
