@@ -5,3 +5,11 @@ add_executable(helix
   helix/kin_command.cpp)
 target_link_libraries(helix PRIVATE helix::kinematics helix::config CLI11::CLI11)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
+
+# helixd's DDS clients: helixctl and the simulated external arm driver.
+if(HELIX_BUILD_DAEMON)
+  add_executable(helixctl helixctl/main.cpp)
+  target_link_libraries(helixctl PRIVATE helix::dds CLI11::CLI11 Eigen3::Eigen)
+  add_executable(helix-sim-driver helix-sim-driver/main.cpp)
+  target_link_libraries(helix-sim-driver PRIVATE helix::dds CLI11::CLI11)
+endif()

@@ -43,7 +43,8 @@ add_library(helix_dds STATIC
   qos.cpp
   conversions.cpp
   dds_controller_io.cpp
-  dds_arm_backend.cpp)
+  dds_arm_backend.cpp
+  dds_client.cpp)
 add_library(helix::dds ALIAS helix_dds)
 target_include_directories(helix_dds PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(helix_dds PUBLIC helix_dds_types helix::config Boost::headers Threads::Threads)

@@ -1,0 +1,126 @@
+#include "dds/dds_client.hpp"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <functional>
+#include <thread>
+
+#include "dds/qos.hpp"
+#include "helix/input_error.hpp"
+#include "helix/msg/ControllerStatusPubSubTypes.h"
+#include "helix/msg/JointStatePubSubTypes.h"
+#include "helix/msg/MotionReplyPubSubTypes.h"
+#include "helix/msg/MotionRequestPubSubTypes.h"
+
+namespace helix::dds {
+
+namespace {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+using Clock = std::chrono::steady_clock;
+
+eprosima::fastrtps::Duration_t to_duration(DdsClient::Seconds timeout) {
+  const double s = std::max(0.0, timeout.count());
+  const auto whole = static_cast<int32_t>(s);
+  return {whole, static_cast<uint32_t>((s - whole) * 1e9)};
+}
+
+// Takes the next valid sample, waiting up to timeout for one to arrive.
+template <typename Msg>
+bool take_valid(fdds::DataReader* reader, Msg& msg, DdsClient::Seconds timeout) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout);
+  fdds::SampleInfo info;
+  while (true) {
+    while (reader->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+    const auto left = deadline - Clock::now();
+    if (left <= Clock::duration::zero()) return false;
+    reader->wait_for_unread_message(to_duration(left));
+  }
+}
+
+bool poll_until(DdsClient::Seconds timeout, const std::function<bool()>& done) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout);
+  while (!done()) {
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace
+
+DdsClient::DdsClient(DdsParticipant& participant, int state_depth) : participant_(participant) {
+  request_writer_ = participant_.publisher().create_datawriter(
+      &participant_.topic<msg::MotionRequestPubSubType>("motion_request"), request_writer_qos());
+  auto& subscriber = participant_.subscriber();
+  reply_reader_ = subscriber.create_datareader(
+      &participant_.topic<msg::MotionReplyPubSubType>("motion_reply"), reply_reader_qos());
+  status_reader_ = subscriber.create_datareader(
+      &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"),
+      stream_reader_qos());
+  state_reader_ = subscriber.create_datareader(
+      &participant_.topic<msg::JointStatePubSubType>("joint_state"),
+      stream_reader_qos(state_depth));
+  if (request_writer_ == nullptr || reply_reader_ == nullptr || status_reader_ == nullptr ||
+      state_reader_ == nullptr) {
+    throw InputError("", 0, "dds", "Fast DDS could not create the client's writer or readers");
+  }
+}
+
+DdsClient::~DdsClient() {
+  auto& subscriber = participant_.subscriber();
+  subscriber.delete_datareader(state_reader_);
+  subscriber.delete_datareader(status_reader_);
+  subscriber.delete_datareader(reply_reader_);
+  participant_.publisher().delete_datawriter(request_writer_);
+}
+
+bool DdsClient::wait_for_daemon(Seconds timeout) {
+  return poll_until(timeout, [this] {
+    fdds::PublicationMatchedStatus pub;
+    fdds::SubscriptionMatchedStatus sub;
+    request_writer_->get_publication_matched_status(pub);
+    reply_reader_->get_subscription_matched_status(sub);
+    return pub.current_count > 0 && sub.current_count > 0;
+  });
+}
+
+bool DdsClient::wait_for_streams(Seconds timeout) {
+  return poll_until(timeout, [this] {
+    fdds::SubscriptionMatchedStatus status;
+    fdds::SubscriptionMatchedStatus state;
+    status_reader_->get_subscription_matched_status(status);
+    state_reader_->get_subscription_matched_status(state);
+    return status.current_count > 0 && state.current_count > 0;
+  });
+}
+
+bool DdsClient::send(const runtime::MotionRequest& request) {
+  to_idl(request, request_msg_);
+  return request_writer_->write(&request_msg_);
+}
+
+bool DdsClient::next_reply(runtime::MotionReply& reply, Seconds timeout) {
+  if (!take_valid(reply_reader_, reply_msg_, timeout)) return false;
+  from_idl(reply_msg_, reply);
+  return true;
+}
+
+bool DdsClient::next_status(runtime::ControllerStatus& status, BridgeCounters& counters,
+                            Seconds timeout) {
+  if (!take_valid(status_reader_, status_msg_, timeout)) return false;
+  from_idl(status_msg_, status, counters);
+  return true;
+}
+
+bool DdsClient::next_state(runtime::JointStateSample& state, uint64_t& stamp_monotonic_ns,
+                           Seconds timeout) {
+  if (!take_valid(state_reader_, state_msg_, timeout)) return false;
+  stamp_monotonic_ns = state_msg_.stamp_monotonic_ns();
+  return from_idl(state_msg_, state);
+}
+
+}  // namespace helix::dds

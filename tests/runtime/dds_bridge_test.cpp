@@ -1,0 +1,443 @@
+// The DDS bridge in one process: the default participant's locators, requests and replies
+// through DdsControllerIo with a small fake loop on a thread of the test's own, the bridge's
+// own rejections (bad input, a full request queue), and no allocation on the loop thread.
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastrtps/utils/IPLocator.h>
+#include <gtest/gtest.h>
+#include <time.h>
+
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "dds/dds_client.hpp"
+#include "dds/dds_controller_io.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds/qos.hpp"
+#include "dds_test_support.hpp"
+#include "helix/input_error.hpp"
+#include "helix/msg/MotionRequestPubSubTypes.h"
+
+namespace helix::dds {
+namespace {
+
+using helix::testing::dds_test_settings;
+using helix::testing::kDiscoveryTimeout;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+using runtime::MotionReply;
+using runtime::MotionRequest;
+using Seconds = DdsClient::Seconds;
+
+// Remembers what another participant announced about itself in discovery.
+class DiscoveryRecorder : public fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)
+      return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (std::string(info.info.m_participantName.c_str()) != "observed") return;
+    for (const Locator_t& l : info.info.metatraffic_locators.unicast) unicast_.push_back(l);
+    for (const Locator_t& l : info.info.default_locators.unicast) unicast_.push_back(l);
+    for (const Locator_t& l : info.info.metatraffic_locators.multicast) multicast_.push_back(l);
+    for (const Locator_t& l : info.info.default_locators.multicast) multicast_.push_back(l);
+    seen_ = true;
+    cv_.notify_all();
+  }
+  bool wait(std::chrono::seconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, timeout, [this] { return seen_; });
+  }
+  std::vector<Locator_t> unicast() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return unicast_;
+  }
+  std::vector<Locator_t> multicast() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return multicast_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool seen_ = false;
+  std::vector<Locator_t> unicast_;
+  std::vector<Locator_t> multicast_;
+};
+
+// Local addresses of this process's UDP sockets (from /proc/net/udp, matched by inode).
+std::vector<std::string> own_udp_socket_addresses() {
+  std::set<std::string> inodes;
+  for (const auto& fd : std::filesystem::directory_iterator("/proc/self/fd")) {
+    std::error_code ec;
+    const std::string target = std::filesystem::read_symlink(fd.path(), ec).string();
+    if (!ec && target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
+  }
+  std::vector<std::string> addresses;
+  std::ifstream udp("/proc/net/udp");
+  std::string line;
+  std::getline(udp, line);  // header
+  while (std::getline(udp, line)) {
+    std::istringstream in(line);
+    std::string slot, local, remote, st, queues, tr, retrnsmt, uid, timeout, inode;
+    in >> slot >> local >> remote >> st >> queues >> tr >> retrnsmt >> uid >> timeout >> inode;
+    if (inodes.count(inode) == 0) continue;
+    const unsigned long ip = std::stoul(local.substr(0, 8), nullptr, 16);  // little-endian hex
+    std::ostringstream text;
+    text << (ip & 0xff) << "." << ((ip >> 8) & 0xff) << "." << ((ip >> 16) & 0xff) << "."
+         << ((ip >> 24) & 0xff) << ":" << std::stoul(local.substr(9), nullptr, 16);
+    addresses.push_back(text.str());
+  }
+  return addresses;
+}
+
+TEST(DdsProfile, DefaultParticipantAnnouncesOnlyLoopbackUnicast) {
+  const DdsSettings settings = dds_test_settings(150, "t150");
+  DiscoveryRecorder recorder;
+  DdsParticipant observer(settings, "observer", &recorder);
+  DdsParticipant observed(settings, "observed");
+  ASSERT_TRUE(recorder.wait(kDiscoveryTimeout)) << "the two participants never met";
+
+  EXPECT_TRUE(recorder.multicast().empty()) << "a multicast locator was announced";
+  ASSERT_FALSE(recorder.unicast().empty());
+  for (const Locator_t& locator : recorder.unicast()) {
+    EXPECT_FALSE(IPLocator::isMulticast(locator));
+    EXPECT_EQ(locator.kind, LOCATOR_KIND_UDPv4);
+    EXPECT_EQ(IPLocator::toIPv4string(locator), "127.0.0.1");
+  }
+
+  // What the profile gave the participant, as its QoS says.
+  const fdds::DomainParticipantQos qos = observed.participant().get_qos();
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 1u);
+  EXPECT_TRUE(qos.wire_protocol().builtin.metatrafficMulticastLocatorList.empty());
+  EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
+  EXPECT_FALSE(qos.wire_protocol().builtin.initialPeersList.empty());
+
+  // And what the kernel sees: every UDP socket of this process is bound to 127.0.0.1, none
+  // to 0.0.0.0 (which a multicast receiver would need).
+  const std::vector<std::string> sockets = own_udp_socket_addresses();
+  EXPECT_FALSE(sockets.empty());
+  for (const std::string& address : sockets) {
+    EXPECT_EQ(address.rfind("127.0.0.1:", 0), 0u) << "socket bound to " << address;
+  }
+}
+
+TEST(DdsProfile, SettingsAreCheckedAtSetUp) {
+  DdsSettings settings = dds_test_settings(151, "t151");
+  settings.domain_id = 233;
+  EXPECT_THROW(DdsParticipant(settings, "x"), InputError);
+  settings = dds_test_settings(151, "/leading");
+  EXPECT_THROW(DdsParticipant(settings, "x"), InputError);
+  settings = dds_test_settings(151, "bad prefix");
+  EXPECT_THROW(DdsParticipant(settings, "x"), InputError);
+  settings = dds_test_settings(151, "t151");
+  settings.profile_name = "no_such_profile";
+  try {
+    DdsParticipant participant(settings, "x");
+    FAIL() << "an unknown profile name was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_profile"), std::string::npos);
+  }
+}
+
+// A stand-in for the control loop: a thread of ours that ticks at 1 kHz (absolute deadlines),
+// publishes a joint state and command each tick and a status every 20 ticks, and answers
+// each request it takes with accepted + completed. With count_allocations it counts the heap
+// allocations of its thread after warm_up ticks.
+class FakeLoop {
+ public:
+  FakeLoop(runtime::ControllerIo& io, bool take_requests, int warm_up, bool count_allocations)
+      : io_(io),
+        take_requests_(take_requests),
+        warm_up_(warm_up),
+        count_allocations_(count_allocations),
+        thread_([this] { run(); }) {}
+  ~FakeLoop() { stop(); }
+  void stop() {
+    stop_.store(true);
+    if (thread_.joinable()) thread_.join();
+  }
+  void set_take_requests(bool take) { take_requests_.store(take); }
+  long allocations() const { return allocations_; }
+  uint64_t ticks() const { return ticks_.load(); }
+  uint64_t overruns() const { return overruns_.load(); }
+  uint64_t requests_taken() const { return taken_.load(); }
+
+ private:
+  void run() {
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    runtime::JointStateSample state;
+    state.joint_count = 7;
+    runtime::JointCommandSample command;
+    command.joint_count = 7;
+    runtime::ControllerStatus status;
+    MotionRequest request;
+    bool counting = false;
+    for (uint64_t tick = 0; !stop_.load(); ++tick) {
+      if (count_allocations_ && tick == static_cast<uint64_t>(warm_up_)) {
+        helix::testing::begin_counting_this_thread();
+        counting = true;
+      }
+      state.sequence = tick;
+      state.time_s = static_cast<double>(tick) * 1e-3;
+      state.q[0] = std::sin(state.time_s);
+      command.sequence = tick;
+      command.time_s = state.time_s;
+      io_.publish_joint_state(state);
+      io_.publish_joint_command(command);
+      while (take_requests_.load() && io_.poll_request(request)) {
+        taken_.fetch_add(1);
+        MotionReply reply;
+        reply.request_id = request.id;
+        reply.kind = runtime::ReplyKind::kAccepted;
+        io_.publish_reply(reply);
+        reply.kind = runtime::ReplyKind::kCompleted;
+        io_.publish_reply(reply);
+      }
+      if (tick % 20 == 0) {
+        status.sequence = tick / 20;
+        status.loop.ticks = tick;
+        io_.publish_status(status);
+      }
+      ticks_.store(tick + 1);
+      next.tv_nsec += 1000000;
+      if (next.tv_nsec >= 1000000000L) {
+        next.tv_nsec -= 1000000000L;
+        ++next.tv_sec;
+      }
+      timespec now{};
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) {
+        overruns_.fetch_add(1);
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    }
+    if (counting) allocations_ = helix::testing::end_counting_this_thread();
+  }
+
+  runtime::ControllerIo& io_;
+  std::atomic<bool> take_requests_;
+  int warm_up_;
+  bool count_allocations_;
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> ticks_{0};
+  std::atomic<uint64_t> overruns_{0};
+  std::atomic<uint64_t> taken_{0};
+  long allocations_ = -1;
+  std::thread thread_;
+};
+
+MotionRequest move_joints_request(uint32_t id) {
+  MotionRequest r;
+  r.id = id;
+  r.kind = runtime::RequestKind::kMoveJoints;
+  r.joint_count = 7;
+  r.q_target = {0.1, -0.2, 0.0, -1.5, 0.0, 1.5, 0.0, 0.0};
+  return r;
+}
+
+// Replies for one id, in arrival order, waiting until `until` says enough or time runs out.
+std::vector<MotionReply> replies_for(DdsClient& client, uint32_t id, size_t count,
+                                     Seconds timeout) {
+  std::vector<MotionReply> out;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  MotionReply reply;
+  while (out.size() < count && std::chrono::steady_clock::now() < deadline) {
+    if (client.next_reply(reply, Seconds(0.1)) && reply.request_id == id) out.push_back(reply);
+  }
+  return out;
+}
+
+TEST(DdsControllerIo, RequestReplyAndStreamsReachAClient) {
+  const DdsSettings settings = dds_test_settings(152, "t152");
+  DdsParticipant daemon_side(settings, "daemon");
+  DdsControllerIo io(daemon_side);
+  FakeLoop loop(io, true, 0, false);
+  DdsParticipant client_side(settings, "client");
+  DdsClient client(client_side, 64);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
+
+  ASSERT_TRUE(client.send(move_joints_request(41)));
+  const auto replies = replies_for(client, 41, 2, Seconds(10));
+  ASSERT_EQ(replies.size(), 2u);
+  EXPECT_EQ(replies[0].kind, runtime::ReplyKind::kAccepted);
+  EXPECT_EQ(replies[1].kind, runtime::ReplyKind::kCompleted);
+
+  runtime::JointStateSample state;
+  uint64_t stamp = 0;
+  ASSERT_TRUE(client.next_state(state, stamp, Seconds(10)));
+  EXPECT_EQ(state.joint_count, 7);
+  EXPECT_GT(stamp, 0u);
+  EXPECT_LE(stamp, monotonic_now_ns());
+  runtime::ControllerStatus status;
+  BridgeCounters counters;
+  ASSERT_TRUE(client.next_status(status, counters, Seconds(10)));
+  EXPECT_EQ(counters.rejected_requests, 0u);
+}
+
+// Raw wire requests the plain type cannot hold, or with non-finite numbers: the bridge
+// answers them itself with a reason, and the loop never sees them.
+TEST(DdsControllerIo, MalformedRequestsAreRejectedByTheBridgeWithAReason) {
+  const DdsSettings settings = dds_test_settings(153, "t153");
+  DdsParticipant daemon_side(settings, "daemon");
+  DdsControllerIo io(daemon_side);
+  FakeLoop loop(io, true, 0, false);
+  DdsParticipant client_side(settings, "client");
+  DdsClient client(client_side);
+  fdds::DataWriter* raw = client_side.publisher().create_datawriter(
+      &client_side.topic<msg::MotionRequestPubSubType>("motion_request"), request_writer_qos());
+  ASSERT_NE(raw, nullptr);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
+    raw->get_publication_matched_status(matched);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(matched.current_count, 0);
+
+  struct Case {
+    uint32_t id;
+    std::function<void(msg::MotionRequest&)> spoil;
+    std::string reason;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Case> cases = {
+      {101, [&](msg::MotionRequest& m) { m.q_target()[2] = nan; }, "q_target[2] is not finite"},
+      {102, [](msg::MotionRequest& m) { m.joint_count(9); }, "joint_count 9 exceeds 8"},
+      {103, [](msg::MotionRequest& m) { m.ik_method(static_cast<msg::IkMethod>(42)); },
+       "unknown IK method 42"},
+      {104, [](msg::MotionRequest& m) { m.kind(static_cast<msg::RequestKind>(17)); },
+       "unknown request kind 17"},
+      {105, [](msg::MotionRequest& m) { m.wall_count(9); }, "wall_count 9 exceeds 8"},
+      {106, [&](msg::MotionRequest& m) { m.speed_scale(nan); }, "speed_scale is not finite"},
+      {107,
+       [&](msg::MotionRequest& m) {
+         m.kind(msg::REQUEST_MOVE_POINT);
+         m.wall_count(1);
+         m.walls()[0].normal()[1] = std::numeric_limits<double>::infinity();
+       },
+       "walls[0] is not finite"},
+      {108,
+       [&](msg::MotionRequest& m) {
+         m.kind(msg::REQUEST_MOVE_POSE);
+         m.T_target()[5] = nan;
+       },
+       "T_target has a non-finite entry"},
+  };
+  for (const Case& c : cases) {
+    msg::MotionRequest wire;
+    to_idl(move_joints_request(c.id), wire);
+    c.spoil(wire);
+    ASSERT_TRUE(raw->write(&wire));
+  }
+  for (const Case& c : cases) {
+    const auto replies = replies_for(client, c.id, 1, Seconds(10));
+    ASSERT_EQ(replies.size(), 1u) << "no reply to request " << c.id;
+    EXPECT_EQ(replies[0].kind, runtime::ReplyKind::kRejected);
+    EXPECT_NE(reason_text(replies[0].reason).find(c.reason), std::string::npos)
+        << reason_text(replies[0].reason);
+  }
+  EXPECT_EQ(loop.requests_taken(), 0u);
+  EXPECT_EQ(io.rejected_requests(), cases.size());
+  client_side.publisher().delete_datawriter(raw);
+}
+
+// A loop that takes nothing for a while: exactly the queue's capacity waits, every other
+// request is rejected at once with "request queue full"; once the loop takes requests again
+// it gets exactly the queued ones.
+TEST(DdsControllerIo, AFloodBeyondTheQueueBoundIsRejectedNotQueued) {
+  const DdsSettings settings = dds_test_settings(154, "t154");
+  DdsParticipant daemon_side(settings, "daemon");
+  DdsControllerIo io(daemon_side);
+  FakeLoop loop(io, false, 0, false);
+  DdsParticipant client_side(settings, "client");
+  DdsClient client(client_side);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
+
+  constexpr uint32_t kSent = 200;
+  for (uint32_t id = 1; id <= kSent; ++id) ASSERT_TRUE(client.send(move_joints_request(id)));
+  std::set<uint32_t> rejected;
+  MotionReply reply;
+  const auto deadline = std::chrono::steady_clock::now() + Seconds(20);
+  while (rejected.size() < kSent - DdsControllerIo::kRequestQueueCapacity &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (!client.next_reply(reply, Seconds(0.1))) continue;
+    ASSERT_EQ(reply.kind, runtime::ReplyKind::kRejected);
+    EXPECT_NE(reason_text(reply.reason).find("request queue full"), std::string::npos);
+    rejected.insert(reply.request_id);
+  }
+  EXPECT_EQ(rejected.size(), kSent - DdsControllerIo::kRequestQueueCapacity);
+  // The queued ones are the first that arrived (reliable delivery keeps the order).
+  for (uint32_t id = 1; id <= DdsControllerIo::kRequestQueueCapacity; ++id) {
+    EXPECT_EQ(rejected.count(id), 0u) << id;
+  }
+
+  loop.set_take_requests(true);
+  std::set<uint32_t> accepted;
+  const auto deadline2 = std::chrono::steady_clock::now() + Seconds(20);
+  while (accepted.size() < DdsControllerIo::kRequestQueueCapacity &&
+         std::chrono::steady_clock::now() < deadline2) {
+    if (client.next_reply(reply, Seconds(0.1)) && reply.kind == runtime::ReplyKind::kAccepted) {
+      accepted.insert(reply.request_id);
+    }
+  }
+  EXPECT_EQ(accepted.size(), DdsControllerIo::kRequestQueueCapacity);
+  EXPECT_EQ(loop.requests_taken(), DdsControllerIo::kRequestQueueCapacity);
+  EXPECT_EQ(io.rejected_requests(), kSent - DdsControllerIo::kRequestQueueCapacity);
+}
+
+// The loop thread's side of the bridge allocates nothing once running, while a client
+// subscribes to everything and keeps sending requests.
+TEST(DdsControllerIo, LoopThreadAllocatesNothingAfterWarmUpWithDdsRunning) {
+  const DdsSettings settings = dds_test_settings(155, "t155");
+  DdsParticipant daemon_side(settings, "daemon");
+  DdsControllerIo io(daemon_side);
+  DdsParticipant client_side(settings, "client");
+  DdsClient client(client_side, 64);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
+  long allocations = -1;
+  uint64_t taken = 0;
+  {
+    FakeLoop loop(io, true, 100, true);
+    for (uint32_t id = 1; id <= 200; ++id) {
+      client.send(move_joints_request(id));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    while (loop.ticks() < 1500) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    loop.stop();
+    allocations = loop.allocations();
+    taken = loop.requests_taken();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(taken, 0u);
+}
+
+// The counter the test above relies on does count on a thread of ours.
+TEST(DdsControllerIo, AllocationCounterSeesAnAllocationOnAnOwnThread) {
+  long counted = -1;
+  std::thread([&] {
+    helix::testing::begin_counting_this_thread();
+    auto* p = new std::vector<double>(16);
+    delete p;
+    counted = helix::testing::end_counting_this_thread();
+  }).join();
+  EXPECT_GE(counted, 1);
+}
+
+}  // namespace
+}  // namespace helix::dds

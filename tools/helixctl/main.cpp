@@ -1,0 +1,345 @@
+// helixctl: helixd's command-line client over DDS. Sends one motion request, waits for the
+// daemon's reply and (unless --no-wait) for completion, printing the distance to go on a
+// terminal; or prints the joint state (state [--follow]) or the controller status (status).
+// Exit status: 0 done, 1 rejected or failed (the daemon's reason on stderr), 2 bad command
+// line or settings, 3 no daemon answered.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dds/conversions.hpp"
+#include "dds/dds_client.hpp"
+#include "dds/dds_participant.hpp"
+#include "helix/input_error.hpp"
+
+namespace {
+
+using helix::dds::DdsClient;
+using helix::runtime::ControllerStatus;
+using helix::runtime::MotionReply;
+using helix::runtime::MotionRequest;
+using helix::runtime::ReplyKind;
+using helix::runtime::RequestKind;
+using Seconds = DdsClient::Seconds;
+
+constexpr int kExitRefused = 1;
+constexpr int kExitNoDaemon = 3;
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::atomic<bool> g_interrupted{false};
+
+struct Options {
+  helix::dds::DdsSettings dds;
+  double timeout_s = 5.0;
+  bool no_wait = false;
+  // move-joints
+  std::vector<double> q;
+  bool degrees = false;
+  double speed = 1.0;
+  // move-pose
+  std::vector<double> T;
+  std::vector<double> xyz;
+  std::vector<double> rpy;
+  std::string method = "dls";
+  // move-point
+  std::vector<double> point;
+  bool keep_axis = false;
+  std::vector<std::vector<double>> walls;
+  // state
+  bool follow = false;
+  long count = 0;
+};
+
+std::string no_daemon_message(const Options& o) {
+  char text[256];
+  std::snprintf(text, sizeof text, "no helixd answered on domain %d prefix %s within %g s",
+                o.dds.domain_id, o.dds.topic_prefix.c_str(), o.timeout_s);
+  return text;
+}
+
+int fail_no_daemon(const Options& o) {
+  std::cerr << "helixctl: " << no_daemon_message(o) << "\n";
+  return kExitNoDaemon;
+}
+
+uint32_t fresh_request_id() {
+  std::random_device device;
+  std::uniform_int_distribution<uint32_t> pick(1, 0xffffffffu);
+  return pick(device);
+}
+
+std::string format_q(const double* q, int n) {
+  std::string out;
+  char number[32];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(number, sizeof number, "%s%.6f", i == 0 ? "" : " ", q[i]);
+    out += number;
+  }
+  return out;
+}
+
+MotionRequest build_request(RequestKind kind, const Options& o) {
+  MotionRequest r;
+  r.id = fresh_request_id();
+  r.kind = kind;
+  r.speed_scale = o.speed;
+  switch (kind) {
+    case RequestKind::kMoveJoints: {
+      if (o.q.size() > helix::runtime::kMaxJoints) {
+        throw helix::InputError("", 0, "q", "at most " +
+                                                std::to_string(helix::runtime::kMaxJoints) +
+                                                " joint values");
+      }
+      r.joint_count = static_cast<uint8_t>(o.q.size());
+      for (size_t i = 0; i < o.q.size(); ++i) r.q_target[i] = o.q[i] * (o.degrees ? kDegToRad : 1.0);
+      break;
+    }
+    case RequestKind::kMovePose: {
+      if (!helix::dds::parse_ik_method(o.method, r.ik_method)) {
+        throw helix::InputError("", 0, "--method", "unknown IK method '" + o.method + "'");
+      }
+      if (!o.T.empty()) {
+        if (o.T.size() != 16) {
+          throw helix::InputError("", 0, "T", "needs 16 numbers (row-major 4x4), got " +
+                                                  std::to_string(o.T.size()));
+        }
+        for (size_t i = 0; i < 16; ++i) r.T_target[i] = o.T[i];
+      } else {
+        if (o.xyz.size() != 3) {
+          throw helix::InputError("", 0, "--xyz", "give 16 numbers, or --xyz x y z [--rpy r p y]");
+        }
+        const double a = o.degrees ? kDegToRad : 1.0;
+        const std::vector<double> rpy = o.rpy.empty() ? std::vector<double>{0, 0, 0} : o.rpy;
+        // Fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+        const Eigen::Matrix3d R =
+            (Eigen::AngleAxisd(rpy[2] * a, Eigen::Vector3d::UnitZ()) *
+             Eigen::AngleAxisd(rpy[1] * a, Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(rpy[0] * a, Eigen::Vector3d::UnitX()))
+                .toRotationMatrix();
+        for (int row = 0; row < 3; ++row) {
+          for (int col = 0; col < 3; ++col) r.T_target[4 * row + col] = R(row, col);
+          r.T_target[4 * row + 3] = o.xyz[row];
+        }
+        r.T_target[15] = 1.0;
+      }
+      break;
+    }
+    case RequestKind::kMovePoint: {
+      for (size_t i = 0; i < 3; ++i) r.p_goal[i] = o.point[i];
+      r.keep_axis = o.keep_axis;
+      if (o.walls.size() > helix::runtime::kMaxWalls) {
+        throw helix::InputError("", 0, "--wall", "at most " +
+                                                     std::to_string(helix::runtime::kMaxWalls) +
+                                                     " walls");
+      }
+      r.wall_count = static_cast<uint8_t>(o.walls.size());
+      for (size_t w = 0; w < o.walls.size(); ++w) {
+        for (size_t i = 0; i < 3; ++i) {
+          r.walls[w].normal[i] = o.walls[w][i];
+          r.walls[w].point[i] = o.walls[w][3 + i];
+        }
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  return r;
+}
+
+int send_request(RequestKind kind, const Options& o) {
+  const MotionRequest request = build_request(kind, o);
+  helix::dds::DdsParticipant participant(o.dds, "helixctl");
+  DdsClient client(participant);
+  const Seconds timeout(o.timeout_s);
+  if (!client.wait_for_daemon(timeout)) return fail_no_daemon(o);
+  if (!client.send(request)) {
+    std::cerr << "helixctl: could not send the request\n";
+    return kExitNoDaemon;
+  }
+  const bool tty = isatty(STDOUT_FILENO) != 0;
+  const char* kind_name = helix::dds::to_string(kind);
+  bool accepted = false;
+  bool progress_shown = false;
+  auto last_heard = std::chrono::steady_clock::now();
+  while (!g_interrupted.load()) {
+    MotionReply reply;
+    while (client.next_reply(reply, Seconds(0.02))) {
+      if (reply.request_id != request.id) continue;  // another client's
+      last_heard = std::chrono::steady_clock::now();
+      const std::string reason = helix::dds::reason_text(reply.reason);
+      if (progress_shown) std::cout << "\n";
+      progress_shown = false;
+      switch (reply.kind) {
+        case ReplyKind::kRejected:
+          std::cerr << "helixctl: " << kind_name << " rejected: " << reason << "\n";
+          return kExitRefused;
+        case ReplyKind::kFailed:
+          std::cerr << "helixctl: " << kind_name << " failed: " << reason << "\n";
+          return kExitRefused;
+        case ReplyKind::kAccepted:
+          accepted = true;
+          std::cout << kind_name << " " << request.id << ": accepted" << std::endl;
+          if (o.no_wait) return 0;
+          break;
+        case ReplyKind::kCompleted:
+          std::cout << kind_name << " " << request.id << ": completed"
+                    << (reason.empty() ? "" : " (" + reason + ")") << std::endl;
+          return 0;
+      }
+    }
+    ControllerStatus status;
+    helix::dds::BridgeCounters counters;
+    if (client.next_status(status, counters, Seconds(0.0))) {
+      last_heard = std::chrono::steady_clock::now();
+      if (tty && accepted && status.active_request_id == request.id) {
+        std::printf("\r%s %u: distance to go %.6f   ", kind_name, request.id,
+                    status.distance_to_go);
+        std::fflush(stdout);
+        progress_shown = true;
+      }
+    }
+    const Seconds silent = std::chrono::steady_clock::now() - last_heard;
+    if (silent > timeout) {
+      if (progress_shown) std::cout << "\n";
+      if (!accepted) return fail_no_daemon(o);
+      std::cerr << "helixctl: helixd went silent for " << o.timeout_s << " s during "
+                << kind_name << " " << request.id << "\n";
+      return kExitNoDaemon;
+    }
+  }
+  std::cerr << "helixctl: interrupted (the request keeps running in helixd)\n";
+  return kExitRefused;
+}
+
+int show_state(const Options& o) {
+  helix::dds::DdsParticipant participant(o.dds, "helixctl");
+  DdsClient client(participant, o.follow ? 64 : 1);
+  helix::runtime::JointStateSample state;
+  uint64_t stamp = 0;
+  long printed = 0;
+  const Seconds timeout(o.timeout_s);
+  while (!g_interrupted.load()) {
+    if (!client.next_state(state, stamp, timeout)) {
+      if (printed == 0) return fail_no_daemon(o);
+      std::cerr << "helixctl: joint_state stopped for " << o.timeout_s << " s\n";
+      return kExitNoDaemon;
+    }
+    std::printf("seq %llu t %.3f q %s\n", static_cast<unsigned long long>(state.sequence),
+                state.time_s, format_q(state.q.data(), state.joint_count).c_str());
+    ++printed;
+    if (!o.follow || (o.count > 0 && printed >= o.count)) break;
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
+int show_status(const Options& o) {
+  helix::dds::DdsParticipant participant(o.dds, "helixctl");
+  DdsClient client(participant);
+  ControllerStatus s;
+  helix::dds::BridgeCounters counters;
+  if (!client.next_status(s, counters, Seconds(o.timeout_s))) return fail_no_daemon(o);
+  const std::string fault = helix::dds::reason_text(s.fault_reason);
+  std::printf("state %s\n", helix::dds::to_string(s.state));
+  std::printf("active request %u\n", s.active_request_id);
+  std::printf("distance to go %.6f\n", s.distance_to_go);
+  std::printf("fault reason %s\n", fault.empty() ? "-" : fault.c_str());
+  std::printf("ticks %llu overruns %llu\n", static_cast<unsigned long long>(s.loop.ticks),
+              static_cast<unsigned long long>(s.loop.overruns));
+  std::printf("wake-up latency us p50 %.1f p99 %.1f max %.1f\n", s.loop.wakeup_latency_p50_us,
+              s.loop.wakeup_latency_p99_us, s.loop.wakeup_latency_max_us);
+  std::printf("compute us p50 %.1f p99 %.1f max %.1f\n", s.loop.compute_p50_us,
+              s.loop.compute_p99_us, s.loop.compute_max_us);
+  std::printf("dds dropped samples %llu rejected requests %llu\n",
+              static_cast<unsigned long long>(counters.dropped_samples),
+              static_cast<unsigned long long>(counters.rejected_requests));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"helixctl: send motion requests to helixd and watch its state over DDS"};
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may also follow the subcommand
+  Options o;
+  app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profile file")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_option("--profile-name", o.dds.profile_name, "participant profile in that file")
+      ->capture_default_str();
+  app.add_option("--domain", o.dds.domain_id, "DDS domain id")
+      ->check(CLI::Range(0, helix::dds::kMaxDomainId))
+      ->capture_default_str();
+  app.add_option("--prefix", o.dds.topic_prefix, "topic prefix")->capture_default_str();
+  app.add_option("--timeout", o.timeout_s, "seconds to wait for helixd")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--no-wait", o.no_wait, "return once the request is accepted");
+
+  auto* move_joints = app.add_subcommand("move-joints", "joint-space move to q (rad)");
+  move_joints->add_option("q", o.q, "target joint values")->required();
+  move_joints->add_flag("--deg", o.degrees, "values in degrees");
+  move_joints->add_option("--speed", o.speed, "fraction of the velocity limits, (0, 1]");
+
+  auto* move_pose = app.add_subcommand("move-pose", "move the tool to pose T (IK in the loop)");
+  move_pose->add_option("T", o.T, "16 numbers, row-major 4x4");
+  move_pose->add_option("--xyz", o.xyz, "position, m")->expected(3);
+  move_pose->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes)")->expected(3);
+  move_pose->add_flag("--deg", o.degrees, "--rpy in degrees");
+  move_pose->add_option("--method", o.method, "IK method")
+      ->check(CLI::IsMember({"newton", "transpose", "redundancy", "dls", "best"}))
+      ->capture_default_str();
+  move_pose->add_option("--speed", o.speed, "fraction of the velocity limits, (0, 1]");
+
+  auto* move_point = app.add_subcommand("move-point", "move the tool tip to a point (m)");
+  move_point->add_option("p", o.point, "x y z")->expected(3)->required();
+  move_point->add_flag("--keep-axis", o.keep_axis, "keep the tool axis direction");
+  move_point->add_option("--wall", o.walls, "virtual wall: nx ny nz px py pz (allowed side n)")
+      ->expected(6)
+      ->allow_extra_args(false);
+  move_point->add_option("--speed", o.speed, "fraction of the velocity limits, (0, 1]");
+
+  auto* stop = app.add_subcommand("stop", "decelerate to rest, then hold");
+  auto* hold = app.add_subcommand("hold", "hold the current position");
+  auto* recover = app.add_subcommand("recover", "clear a fault");
+  auto* state = app.add_subcommand("state", "print the measured joint state");
+  state->add_flag("--follow", o.follow, "print every sample until interrupted");
+  state->add_option("--count", o.count, "with --follow: stop after this many samples");
+  auto* status = app.add_subcommand("status", "print the controller status");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  std::signal(SIGINT, [](int) { g_interrupted.store(true); });
+  std::signal(SIGTERM, [](int) { g_interrupted.store(true); });
+  try {
+    if (*move_joints) return send_request(RequestKind::kMoveJoints, o);
+    if (*move_pose) return send_request(RequestKind::kMovePose, o);
+    if (*move_point) return send_request(RequestKind::kMovePoint, o);
+    if (*stop) return send_request(RequestKind::kStop, o);
+    if (*hold) return send_request(RequestKind::kHold, o);
+    if (*recover) return send_request(RequestKind::kRecover, o);
+    if (*state) return show_state(o);
+    if (*status) return show_status(o);
+  } catch (const helix::InputError& e) {
+    std::cerr << "helixctl: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "helixctl: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
