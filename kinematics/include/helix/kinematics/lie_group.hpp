@@ -7,7 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/LU>  // determinant
+#include <Eigen/Geometry>  // cross
+#include <Eigen/LU>        // determinant
 #include <algorithm>
 #include <cmath>
 #include <numbers>

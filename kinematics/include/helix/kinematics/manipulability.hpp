@@ -7,7 +7,7 @@
 // +infinity, never NaN. Real-time safe: fixed-size eigen-solvers only.
 #pragma once
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 
@@ -36,24 +36,28 @@ struct Manipulability {
   Ellipsoid<3> linear;
 };
 
+// From the SVD of J itself, not the eigenvalues of J J^T: squaring would bury a zero singular
+// value under round-off (sqrt(eps) ~ 1e-8 instead of eps ~ 1e-16) and hide a singularity.
 template <int Rows, typename Derived>
 Ellipsoid<Rows> ellipsoid_of(const Eigen::MatrixBase<Derived>& J) {
-  const Eigen::Matrix<double, Rows, Rows> A = J * J.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Rows, Rows>> eig(A);
+  using Block = Eigen::Matrix<double, Rows, Derived::ColsAtCompileTime>;
+  const Eigen::JacobiSVD<Block> svd(Block(J), Eigen::ComputeFullU);
   Ellipsoid<Rows> e;
-  const auto lambda = eig.eigenvalues().cwiseMax(0.0);  // round-off can make 0 slightly negative
-  e.semi_axis_lengths = lambda.cwiseSqrt();
-  e.axes = eig.eigenvectors();
+  // JacobiSVD sorts descending; store ascending so index 0 is the shortest axis.
+  for (int k = 0; k < Rows; ++k) {
+    e.semi_axis_lengths(k) = svd.singularValues()(Rows - 1 - k);
+    e.axes.col(k) = svd.matrixU().col(Rows - 1 - k);
+  }
   const double sigma_max = e.semi_axis_lengths(Rows - 1);
   const double sigma_min = e.semi_axis_lengths(0);
   e.singular = !(sigma_min > kRankTolerance * sigma_max);
-  e.volume = e.singular ? 0.0 : std::sqrt(lambda.prod());
+  e.volume = e.singular ? 0.0 : e.semi_axis_lengths.prod();
   if (e.singular) {
     e.isotropy = std::numeric_limits<double>::infinity();
     e.condition_number = std::numeric_limits<double>::infinity();
   } else {
     e.isotropy = sigma_max / sigma_min;
-    e.condition_number = lambda(Rows - 1) / lambda(0);
+    e.condition_number = e.isotropy * e.isotropy;
   }
   return e;
 }
