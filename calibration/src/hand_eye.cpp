@@ -128,26 +128,13 @@ std::vector<Mat4> camera_motions(const std::vector<Mat4>& S) {
 }
 
 std::vector<Mat4> read_pose_file(const std::string& path) {
-  TextLines lines(path);
   std::vector<Mat4> poses;
-  while (lines.next_non_blank()) {
-    std::string text = lines.text();
-    const size_t hash = text.find('#');
-    if (hash != std::string::npos) text.erase(hash);
-    for (char& ch : text) ch = ch == ',' ? ' ' : ch;
-    const std::vector<std::string> fields = split_fields(text, ' ');
-    if (fields.empty()) continue;
-    const ErrorContext here = lines.here("pose");
-    if (fields.size() != 7) {
-      here.fail("expected 7 numbers 'qw qx qy qz tx ty tz', got " + std::to_string(fields.size()));
-    }
-    double v[7];
-    for (int i = 0; i < 7; ++i) v[i] = parse_number(fields[static_cast<size_t>(i)], here);
+  for (const NumberRow& row : read_number_rows(path, 7, "pose", "qw qx qy qz tx ty tz")) {
+    const std::vector<double>& v = row.values;
     const Eigen::Vector4d q(v[0], v[1], v[2], v[3]);
-    if (q.norm() < 1e-6) here.fail("the quaternion is zero");
+    if (q.norm() < 1e-6) throw InputError(path, row.line, "pose", "the quaternion is zero");
     poses.push_back(make_transform(rotation_from_quaternion(q), Vec3(v[4], v[5], v[6])));
   }
-  if (poses.empty()) throw InputError(path, lines.line() + 1, "pose", "file ends early: expected at least one pose");
   return poses;
 }
 

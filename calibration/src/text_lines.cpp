@@ -73,4 +73,29 @@ double parse_number(const std::string& field, const ErrorContext& where) {
   return value;
 }
 
+std::vector<NumberRow> read_number_rows(const std::string& path, size_t count, const std::string& field,
+                                        const std::string& layout) {
+  TextLines lines(path);
+  std::vector<NumberRow> rows;
+  while (lines.next_non_blank()) {
+    std::string text = lines.text();
+    const size_t hash = text.find('#');
+    if (hash != std::string::npos) text.erase(hash);
+    for (char& ch : text) ch = ch == ',' ? ' ' : ch;
+    const std::vector<std::string> fields = split_fields(text, ' ');
+    if (fields.empty()) continue;
+    const ErrorContext here = lines.here(field);
+    if (fields.size() != count) {
+      here.fail("expected " + std::to_string(count) + " numbers '" + layout + "', got " + std::to_string(fields.size()));
+    }
+    NumberRow row{lines.line(), {}};
+    for (const std::string& f : fields) row.values.push_back(parse_number(f, here));
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) {
+    throw InputError(path, lines.line() + 1, field, "file ends early: expected at least one line '" + layout + "'");
+  }
+  return rows;
+}
+
 }  // namespace helix::calibration

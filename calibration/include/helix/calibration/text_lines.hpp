@@ -37,4 +37,15 @@ std::vector<std::string> split_fields(const std::string& line, char separator);
 // A finite number filling the whole field; throws InputError(where) otherwise.
 double parse_number(const std::string& field, const ErrorContext& where);
 
+struct NumberRow {
+  int line;
+  std::vector<double> values;
+};
+
+// Plain numeric text: numbers separated by whitespace or commas, '#' starts a comment, blank
+// lines skipped; every row must hold `count` numbers (InputError(path, line, field) naming
+// `layout` otherwise). An empty file is an error too.
+std::vector<NumberRow> read_number_rows(const std::string& path, size_t count, const std::string& field,
+                                        const std::string& layout);
+
 }  // namespace helix::calibration
