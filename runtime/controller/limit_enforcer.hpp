@@ -95,7 +95,8 @@ class LimitEnforcer {
         v = dq_ + dv / a_ratio;
       }
     }
-    JointVector<N> q_next = q_ + v * dt_;
+    // Untouched steps go out bit-exact (no round trip through a velocity).
+    JointVector<N> q_next = report.velocity_scaled || report.acceleration_scaled ? JointVector<N>(q_ + v * dt_) : q_target;
     const JointVector<N> q_band = q_next.cwiseMax(lo).cwiseMin(hi);
     if ((q_band.array() != q_next.array()).any()) {
       report.position_clamped = true;

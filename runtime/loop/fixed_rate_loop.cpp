@@ -31,7 +31,7 @@ LoopStatistics LoopCounters::statistics() const {
 
 uint64_t FixedRateLoop::run(LoopTask& task, const StopFlag& stop, uint64_t max_ticks) {
   const int64_t start_ns = clock_.now_ns();
-  int64_t deadline_ns = start_ns + period_ns_;
+  int64_t deadline_ns = start_ns;  // tick 0 at time 0
   uint64_t run_ticks = 0;
   TickContext context;
   context.period_s = static_cast<double>(period_ns_) * 1e-9;

@@ -50,7 +50,7 @@ class FixedRateLoop {
   FixedRateLoop(Clock& clock, int64_t period_ns) : clock_(clock), period_ns_(period_ns) {}
 
   // Runs ticks until stop is requested or max_ticks (0: no limit) have run; returns the
-  // number of ticks run. The first deadline is one period after the call.
+  // number of ticks run. The first tick runs at once (its deadline is the start).
   uint64_t run(LoopTask& task, const StopFlag& stop, uint64_t max_ticks);
 
   const LoopCounters& counters() const { return counters_; }

@@ -48,6 +48,7 @@ class LatencyHistogram {
     for (int b = 0; b <= top_bin_; ++b) {  // the walk stops at the highest bin in use
       seen += counts_[static_cast<size_t>(b)];
       if (seen >= rank) {
+        if (b == kBins - 1) return max_ns_;  // the overflow bin has no upper edge
         const int64_t upper = upper_edge(b);
         return upper < max_ns_ ? upper : max_ns_;
       }

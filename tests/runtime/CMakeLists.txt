@@ -1,4 +1,14 @@
 # DDS bridge and daemon-over-DDS tests (need Fast DDS: HELIX_BUILD_DAEMON).
 if(HELIX_BUILD_DAEMON)
   helix_add_test(dds_bridge_test SOURCES dds_bridge_test.cpp LIBS helix::dds)
+  if(TARGET helixd)
+    # helixd, helixctl and helix-sim-driver run as processes from HELIX_BIN_DIR.
+    helix_add_test(dds_daemon_test SOURCES dds_daemon_test.cpp LIBS helix::dds helix::config)
+    add_dependencies(dds_daemon_test helixd helixctl helix-sim-driver)
+  endif()
 endif()
+
+# The control daemon's core: deterministic loop tests on the simulated clock.
+helix_add_test(runtime_core_test
+  SOURCES latency_histogram_test.cpp fixed_rate_loop_test.cpp limit_enforcer_test.cpp daemon_config_test.cpp
+  LIBS helix::runtime)
