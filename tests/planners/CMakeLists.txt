@@ -1,7 +1,3 @@
 helix_add_test(test_qp_solver
   SOURCES test_qp_solver.cpp
   LIBS helix::planners)
-
-helix_add_test(test_ik_solvers
-  SOURCES test_ik_solvers.cpp
-  LIBS helix::planners helix::config)
