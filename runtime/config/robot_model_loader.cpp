@@ -68,7 +68,7 @@ Mat3 rotation_from_rpy(const Vec3& rpy) {
 JointDescription read_joint(const YamlField& j) {
   j.expect_only_keys({"name", "type", "omega", "v", "position_limits_deg", "position_limits_rad",
                       "velocity_limit_deg_s", "velocity_limit_rad_s", "acceleration_limit_deg_s2",
-                      "acceleration_limit_rad_s2"});
+                      "acceleration_limit_rad_s2", "origin"});
   JointDescription out;
   out.name = j["name"].as_string();
   const std::string type = j.has("type") ? j["type"].as_string() : "revolute";
@@ -90,6 +90,16 @@ JointDescription read_joint(const YamlField& j) {
     if (std::abs(v.norm() - 1.0) > kUnitTolerance) j["v"].fail("v of a prismatic joint must be a unit vector");
   }
   out.screw_space << omega, v;
+  if (j.has("origin")) {
+    const Vec3 origin = read_vec3(j["origin"]);
+    // The drawing point must lie on the axis the screw describes: v = -omega x origin.
+    const double off_axis = out.revolute ? (v + omega.cross(origin)).norm() : 0.0;
+    if (off_axis > kOriginTolerance) {
+      j["origin"].fail("not on the joint axis: |v + omega x origin| = " + std::to_string(off_axis) +
+                       " m (must be below 1e-6)");
+    }
+    out.origin_home = origin;
+  }
 
   std::vector<double> values;
   const std::string position_key = read_angle_quantity(j, "position_limits", "", 2, values, true);
@@ -120,16 +130,21 @@ RobotDescription load_robot_model(const std::string& file) {
   const YamlField joints = root["joints"];
   if (joints.size() == 0) joints.fail("needs at least one joint");
   int with_acceleration = 0;
+  int with_origin = 0;
   for (size_t i = 0; i < joints.size(); ++i) {
     const YamlField j = joints.at(i);
     JointDescription joint = read_joint(j);
     if (joint.a_max_rad_s2 > 0.0) ++with_acceleration;  // optional, but all-or-nothing
+    if (joint.origin_home) ++with_origin;
     robot.joints.push_back(joint);
   }
   if (with_acceleration != 0 && with_acceleration != static_cast<int>(joints.size())) {
     joints.fail("acceleration limits must be given for every joint or for none");
   }
   robot.has_acceleration_limits = with_acceleration != 0;
+  if (with_origin != 0 && with_origin != static_cast<int>(joints.size())) {
+    joints.fail("joint origins must be given for every joint or for none");
+  }
 
   // Tools are offsets from the flange: T_flange_tool from xyz (m) and rpy_deg.
   const YamlField tools = root["tools"];

@@ -14,5 +14,6 @@ RobotDescription load_robot_model(const std::string& file);
 // Tolerances for the physical checks on screw axes.
 inline constexpr double kUnitTolerance = 1e-6;        // | |omega| - 1 |
 inline constexpr double kOrthogonalTolerance = 1e-6;  // | omega . v | for revolute joints
+inline constexpr double kOriginTolerance = 1e-6;      // | v + omega x origin | (m)
 
 }  // namespace helix::config

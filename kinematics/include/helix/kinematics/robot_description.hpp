@@ -2,6 +2,7 @@
 // conversion into the fixed-size ArmModel<N> that the algorithms use.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct JointDescription {
   double q_max_rad = 0.0;
   double v_max_rad_s = 0.0;
   double a_max_rad_s2 = 0.0;  // 0 when the file gives none
+  // A point on the axis at home (m), only for drawing the arm: the screw axis alone does not
+  // say where along the axis the joint sits. Given for every joint or for none.
+  std::optional<Vec3> origin_home;
 };
 
 struct ToolDescription {
