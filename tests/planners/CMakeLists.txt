@@ -1,3 +1,6 @@
 helix_add_test(test_qp_solver
   SOURCES test_qp_solver.cpp
   LIBS helix::planners)
+helix_add_test(test_tool_tip_controller
+  SOURCES test_tool_tip_controller.cpp
+  LIBS helix::planners helix::config)
