@@ -21,4 +21,11 @@ if(HELIX_BUILD_DAEMON)
   target_link_libraries(helixctl PRIVATE helix::dds CLI11::CLI11 Eigen3::Eigen)
   add_executable(helix-sim-driver helix-sim-driver/main.cpp)
   target_link_libraries(helix-sim-driver PRIVATE helix::dds CLI11::CLI11)
+  if(HELIX_BUILD_BENCHMARKS)
+    # A plain executable (not Google Benchmark): it measures a running daemon's stream.
+    add_executable(bench_dds_latency bench/bench_dds_latency.cpp)
+    target_link_libraries(bench_dds_latency PRIVATE helix::dds CLI11::CLI11)
+    target_compile_definitions(bench_dds_latency PRIVATE
+      HELIX_BIN_DIR="${CMAKE_BINARY_DIR}/bin" HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()

@@ -5,6 +5,8 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <cstdio>
+
 #include "dds/qos.hpp"
 #include "helix/input_error.hpp"
 #include "helix/msg/JointCommandPubSubTypes.h"
@@ -32,7 +34,8 @@ class DdsArmBackend::StateListener final : public fdds::DataReaderListener {
   std::atomic<PumpThread*>& thread_;
 };
 
-DdsArmBackend::DdsArmBackend(DdsParticipant& participant, int joint_count)
+DdsArmBackend::DdsArmBackend(DdsParticipant& participant, int joint_count,
+                             double first_state_timeout_s)
     : participant_(participant), joint_count_(joint_count) {
   if (joint_count < 1 || joint_count > runtime::kMaxJoints) {
     throw InputError("", 0, "joint_count",
@@ -48,6 +51,7 @@ DdsArmBackend::DdsArmBackend(DdsParticipant& participant, int joint_count)
   if (command_writer_ == nullptr || state_reader_ == nullptr) {
     throw InputError("", 0, "dds", "Fast DDS could not create the driver writer or reader");
   }
+  wait_for_first_state(first_state_timeout_s);
   thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
   wake_target_.store(thread_.get(), std::memory_order_release);
 }
@@ -58,6 +62,35 @@ DdsArmBackend::~DdsArmBackend() {
   thread_->stop();
   participant_.subscriber().delete_datareader(state_reader_);
   participant_.publisher().delete_datawriter(command_writer_);
+}
+
+void DdsArmBackend::wait_for_first_state(double timeout_s) {
+  const std::string topic = topic_name(participant_.settings(), kDriverStateLeaf);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+  fdds::SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    state_reader_->wait_for_unread_message({0, 100000000});
+    while (state_reader_->take_next_sample(&state_msg_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      runtime::JointStateSample state;
+      if (!from_idl(state_msg_, state) || state.joint_count != joint_count_) {
+        throw InputError("", 0, "backend",
+                         "the external driver on " + topic + " reports " +
+                             std::to_string(state_msg_.joint_count()) + " joints, the model has " +
+                             std::to_string(joint_count_));
+      }
+      state_queue_.push(state);
+      return;
+    }
+  }
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%g", timeout_s);
+  throw InputError("", 0, "backend",
+                   "no joint state from an external driver on " + topic + " (domain " +
+                       std::to_string(participant_.settings().domain_id) + ") within " + seconds +
+                       " s: is helix-sim-driver or the arm's driver running?");
 }
 
 runtime::BackendStatus DdsArmBackend::read_state(double /*time_s*/,

@@ -28,8 +28,10 @@ class DdsArmBackend final : public runtime::ArmBackend {
  public:
   static constexpr size_t kQueueCapacity = 64;
 
-  // Set-up; throws InputError.
-  DdsArmBackend(DdsParticipant& participant, int joint_count);
+  // Set-up: waits for the driver's first joint state (the loop must not start on no state),
+  // throws InputError when none comes within first_state_timeout_s or it has another joint
+  // count.
+  DdsArmBackend(DdsParticipant& participant, int joint_count, double first_state_timeout_s = 10.0);
   ~DdsArmBackend() override;
   DdsArmBackend(const DdsArmBackend&) = delete;
   DdsArmBackend& operator=(const DdsArmBackend&) = delete;
@@ -53,6 +55,7 @@ class DdsArmBackend final : public runtime::ArmBackend {
   class StateListener;
 
   void pump();  // DDS thread
+  void wait_for_first_state(double timeout_s);
 
   DdsParticipant& participant_;
   int joint_count_;

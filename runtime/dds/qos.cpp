@@ -7,7 +7,11 @@ namespace {
 using eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
 using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 
-constexpr int kRequestHistory = 1024;
+constexpr int kRequestHistory = 1024;  // per client writer: it blocks beyond that
+constexpr int kRequestReaderHistory = 16 * kRequestHistory;  // many clients' worth
+// A reliable writer repairs losses (and frees its history) only after a heartbeat; Fast DDS's
+// default period of 3 s stalls a client for seconds when a reader's history was full.
+const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 20000000};
 
 }  // namespace
 
@@ -37,6 +41,7 @@ fdds::DataWriterQos request_writer_qos() {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.reliability().max_blocking_time = {1, 0};
+  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   qos.resource_limits().max_samples = kRequestHistory;
@@ -52,9 +57,9 @@ fdds::DataReaderQos request_reader_qos() {
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-  qos.resource_limits().max_samples = kRequestHistory;
+  qos.resource_limits().max_samples = kRequestReaderHistory;
   qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kRequestHistory;
+  qos.resource_limits().max_samples_per_instance = kRequestReaderHistory;
   qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.data_sharing().off();
   return qos;
@@ -70,6 +75,7 @@ fdds::DataWriterQos reply_writer_qos() {
   qos.resource_limits().max_instances = 1;
   qos.resource_limits().max_samples_per_instance = kReplyHistoryDepth;
   qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.data_sharing().off();
   return qos;
 }

@@ -1,0 +1,445 @@
+// helixd as a process on loopback DDS, driven by helixctl (also a process) and by in-process
+// DDS clients: every request kind, the daemon's reasons for bad input, the joint_state stream
+// over 10 s, a flood from two clients, and the external-driver backend with helix-sim-driver.
+// Each test runs its own helixd on its own DDS domain (160..169), so tests run in parallel.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/robot_model_loader.hpp"
+#include "dds/dds_client.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds_test_support.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/kinematics/robot_description.hpp"
+
+extern char** environ;
+
+namespace helix::dds {
+namespace {
+
+using helix::testing::dds_test_settings;
+using helix::testing::kDiscoveryTimeout;
+using runtime::MotionReply;
+using runtime::MotionRequest;
+using runtime::ReplyKind;
+using Seconds = DdsClient::Seconds;
+
+const std::string kBin = HELIX_BIN_DIR;
+const std::string kSource = HELIX_SOURCE_DIR;
+constexpr double kDeg = M_PI / 180.0;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// A child process (helixd, helix-sim-driver) stopped with SIGTERM when the test ends.
+class Child {
+ public:
+  Child(const std::vector<std::string>& argv, const std::string& log_file) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Child() { stop(); }
+  bool running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return false;
+    }
+    return true;
+  }
+  // Exit status after SIGTERM, -1 if it had to be killed.
+  int stop() {
+    if (pid_ <= 0) return exit_code_;
+    kill(pid_, SIGTERM);
+    for (int i = 0; i < 500; ++i) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return exit_code_;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    return -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int exit_code_ = -1;
+};
+
+std::string read_file(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// helixd on the default settings, but on the test's domain and prefix (and backend).
+class Daemon {
+ public:
+  Daemon(int domain_id, const std::string& prefix, const std::string& backend = "simulated")
+      : settings_(dds_test_settings(domain_id, prefix)) {
+    const std::string dir = ::testing::TempDir() + "helixd_" + std::to_string(domain_id);
+    std::filesystem::create_directories(dir);
+    config_ = dir + "/helixd.yaml";
+    log_ = dir + "/helixd.log";
+    std::string yaml = read_file(kSource + "/config/helixd.yaml");
+    yaml = std::regex_replace(yaml, std::regex("robot_model: *panda.yaml"),
+                              "robot_model: " + kSource + "/config/panda.yaml");
+    yaml = std::regex_replace(yaml, std::regex("backend: *simulated"), "backend: " + backend);
+    yaml = std::regex_replace(yaml, std::regex("domain_id: *0"),
+                              "domain_id: " + std::to_string(domain_id));
+    yaml = std::regex_replace(yaml, std::regex("topic_prefix: *helix"), "topic_prefix: " + prefix);
+    std::ofstream(config_) << yaml;
+    process_ = std::make_unique<Child>(std::vector<std::string>{kBin + "/helixd", "--config", config_},
+                                       log_);
+  }
+  const DdsSettings& settings() const { return settings_; }
+  std::string ctl(const std::string& arguments) const {
+    return kBin + "/helixctl --domain " + std::to_string(settings_.domain_id) + " --prefix " +
+           settings_.topic_prefix + " --timeout 20 " + arguments;
+  }
+  bool running() { return process_->running(); }
+  int stop() { return process_->stop(); }
+  std::string log() const { return read_file(log_); }
+
+ private:
+  DdsSettings settings_;
+  std::string config_;
+  std::string log_;
+  std::unique_ptr<Child> process_;
+};
+
+std::string numbers(const double* values, int count) {
+  std::ostringstream out;
+  out.precision(17);
+  for (int i = 0; i < count; ++i) out << (i ? " " : "") << values[i];
+  return out.str();
+}
+
+TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
+  Daemon daemon(160, "t160");
+  CommandResult r = run(daemon.ctl("status"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  EXPECT_NE(r.output.find("state idle"), std::string::npos) << r.output;
+
+  r = run(daemon.ctl("move-joints --deg 10 -10 5 -100 0 95 10"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
+  r = run(daemon.ctl("state"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("q 0.17"), std::string::npos) << r.output;  // 10 deg
+
+  // move_pose to the tool pose of a known q: the chapter 3 start pose, back from the above.
+  const RobotDescription robot = config::load_robot_model(kSource + "/config/panda.yaml");
+  const ArmModel<7> model = make_arm_model<7>(robot, "cylinder");
+  JointVector<7> q;
+  q << 0, 0, 0, -90 * kDeg, 0, 90 * kDeg, 0;
+  const Eigen::Matrix4d T = fk_space(model, q);
+  Eigen::Matrix<double, 4, 4, Eigen::RowMajor> T_row = T;
+  r = run(daemon.ctl("move-pose --method dls " + numbers(T_row.data(), 16)));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
+
+  // move_point: 3 cm down and forward from the start, above a floor the start is above.
+  const Eigen::Vector3d p = T.block<3, 1>(0, 3) + Eigen::Vector3d(0.03, 0.0, -0.03);
+  r = run(daemon.ctl("move-point " + numbers(p.data(), 3) + " --wall 0 0 1 0 0 0.05"));
+  if (r.output.find("not available in this build") == std::string::npos) {
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
+  } else {
+    EXPECT_EQ(r.exit_code, 1);  // the daemon's reason, passed through
+    std::cerr << "note: move_point is not built in this tree: " << r.output;
+  }
+
+  for (const std::string kind : {"stop", "hold"}) {
+    r = run(daemon.ctl(kind));
+    EXPECT_EQ(r.exit_code, 0) << kind << ": " << r.output;
+    EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
+  }
+  r = run(daemon.ctl("recover"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("nothing to recover"), std::string::npos) << r.output;
+  r = run(daemon.ctl("--no-wait move-joints --deg 0 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("accepted"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("completed"), std::string::npos) << r.output;
+  EXPECT_TRUE(daemon.running());
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
+TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
+  Daemon daemon(161, "t161");
+  ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
+  struct Case {
+    std::string arguments;
+    std::string reason;
+  };
+  const std::vector<Case> cases = {
+      {"move-joints 0 0 0", "wrong joint count"},
+      {"move-joints nan 0 0 -1.5 0 1.5 0", "q_target[0] is not finite"},
+      {"move-joints --deg 200 0 0 -90 0 90 0", "outside joint 1's limits"},
+      {"move-joints --speed 0 --deg 0 0 0 -90 0 90 0", "speed"},
+      // The start pose's tool tip is about 0.6 m above the floor: a wall whose allowed side
+      // is below z = 0 is violated by the start.
+      {"move-point 0.3 0 0.5 --wall 0 0 -1 0 0 0", "start violates wall 0"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run(daemon.ctl(c.arguments));
+    EXPECT_EQ(r.exit_code, 1) << c.arguments << ": " << r.output;
+    EXPECT_NE(r.output.find("rejected"), std::string::npos) << c.arguments << ": " << r.output;
+    EXPECT_NE(r.output.find(c.reason), std::string::npos) << c.arguments << ": " << r.output;
+  }
+  // An unknown IK method never leaves helixctl; on the wire the bridge rejects it.
+  CommandResult r = run(daemon.ctl("move-pose --method magic --xyz 0.4 0 0.4"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("magic"), std::string::npos) << r.output;
+  DdsParticipant participant(daemon.settings(), "test-client");
+  DdsClient client(participant);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
+  MotionRequest request;
+  request.id = 7001;
+  request.kind = runtime::RequestKind::kMovePose;
+  request.ik_method = static_cast<runtime::IkMethod>(42);
+  request.T_target = {1, 0, 0, 0.4, 0, 1, 0, 0, 0, 0, 1, 0.4, 0, 0, 0, 1};
+  ASSERT_TRUE(client.send(request));
+  MotionReply reply;
+  bool answered = false;
+  const auto deadline = std::chrono::steady_clock::now() + Seconds(20);
+  while (!answered && std::chrono::steady_clock::now() < deadline) {
+    answered = client.next_reply(reply, Seconds(0.1)) && reply.request_id == 7001;
+  }
+  ASSERT_TRUE(answered);
+  EXPECT_EQ(reply.kind, ReplyKind::kRejected);
+  EXPECT_NE(reason_text(reply.reason).find("unknown IK method 42"), std::string::npos);
+
+  r = run(kBin + "/helixctl --domain 169 --prefix nobody --timeout 1 status");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("no helixd answered on domain 169 prefix nobody within 1 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(daemon.running());
+}
+
+// joint_state is BEST_EFFORT / KEEP_LAST 1 by design: a sample may be lost when the
+// receiving socket buffer or the bridge's queue (64 samples) overflows, which on loopback
+// happens only when a process is descheduled for longer than that (a loaded 2-core box).
+// The consumer keeps 256 samples so its own reading is never the cause. Allowed: at most
+// 1% of the samples lost; the number is printed.
+TEST(HelixdOverDds, JointStateSequenceNumbersAreConsecutiveOverTenSeconds) {
+  Daemon daemon(162, "t162");
+  DdsParticipant participant(daemon.settings(), "test-consumer");
+  DdsClient client(participant, 256);
+  ASSERT_TRUE(client.wait_for_streams(kDiscoveryTimeout)) << daemon.log();
+  runtime::JointStateSample state;
+  uint64_t stamp = 0;
+  ASSERT_TRUE(client.next_state(state, stamp, Seconds(20)));
+  uint64_t first = state.sequence;
+  uint64_t last = first;
+  uint64_t received = 1;
+  uint64_t lost = 0;
+  uint64_t out_of_order = 0;
+  const auto end = std::chrono::steady_clock::now() + Seconds(10);
+  while (std::chrono::steady_clock::now() < end) {
+    if (!client.next_state(state, stamp, Seconds(0.5))) continue;
+    ++received;
+    if (state.sequence <= last) {
+      ++out_of_order;
+      continue;
+    }
+    lost += state.sequence - last - 1;
+    last = state.sequence;
+  }
+  std::printf("joint_state over 10 s: %llu received, %llu lost, %llu out of order\n",
+              static_cast<unsigned long long>(received), static_cast<unsigned long long>(lost),
+              static_cast<unsigned long long>(out_of_order));
+  EXPECT_EQ(out_of_order, 0u);
+  EXPECT_GT(received, 5000u);  // 1 kHz for 10 s, with room for a slow machine
+  EXPECT_LE(lost * 100, received) << lost << " of " << received + lost << " lost";
+  EXPECT_EQ(last - first + 1, received + lost);
+}
+
+// Two clients send requests at 10 kHz each for 2 s (bounded: 20000 each). Every answer is
+// accepted (the request went through the 16-deep request queue) or rejected with a reason
+// (mostly "request queue full"); the bridge did reject (the flood was bounded, not queued);
+// the loop keeps its rate: at most 5% of the ticks during the test overrun (printed; the
+// loaded 2-core machine of this build showed 26..74 of ~13000-33000); helixd survives and
+// serves a move afterwards.
+// Not asserted: that every request is answered. Under this flood Fast DDS 2.9.1 delivered
+// only ~60% of the requests the clients wrote (reliable, KEEP_ALL, write() returned OK) to
+// the daemon's reader, and ~10% of the rejections were overwritten in the KEEP_LAST 1024
+// reply history before the flooding clients read them. The test prints the counts.
+TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
+  Daemon daemon(163, "t163");
+  ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
+  DdsParticipant observer_side(daemon.settings(), "test-observer");
+  DdsClient observer(observer_side);
+  runtime::ControllerStatus before;
+  runtime::ControllerStatus after;
+  BridgeCounters counters;
+  ASSERT_TRUE(observer.next_status(before, counters, Seconds(20)));
+
+  constexpr int kClients = 2;
+  constexpr uint32_t kPerClient = 20000;
+  struct ClientRun {
+    std::unique_ptr<DdsParticipant> participant;
+    std::unique_ptr<DdsClient> client;
+    uint32_t sent = 0;          // requests written (write() succeeded)
+    uint32_t attempted = 0;
+    std::vector<bool> written;  // by index id - base - 1
+    std::map<uint32_t, MotionReply> first_reply;  // by id, this client's only
+  };
+  std::vector<ClientRun> clients(kClients);
+  for (int c = 0; c < kClients; ++c) {
+    clients[c].participant =
+        std::make_unique<DdsParticipant>(daemon.settings(), "flood-" + std::to_string(c));
+    clients[c].client = std::make_unique<DdsClient>(*clients[c].participant);
+    ASSERT_TRUE(clients[c].client->wait_for_daemon(kDiscoveryTimeout));
+  }
+  std::atomic<bool> sending{true};
+  std::vector<std::thread> threads;
+  for (int c = 0; c < kClients; ++c) {
+    threads.emplace_back([&, c] {  // sender: 10 kHz on absolute deadlines, 2 s at most
+      const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
+      MotionRequest request;
+      request.kind = runtime::RequestKind::kHold;
+      auto next = std::chrono::steady_clock::now();
+      const auto end = next + std::chrono::seconds(2);
+      clients[c].written.assign(kPerClient, false);
+      for (uint32_t i = 1; i <= kPerClient && std::chrono::steady_clock::now() < end; ++i) {
+        request.id = base + i;
+        clients[c].attempted = i;
+        if (clients[c].client->send(request)) {  // false: flow control held it > 1 s
+          clients[c].written[i - 1] = true;
+          ++clients[c].sent;
+        }
+        next += std::chrono::microseconds(100);
+        std::this_thread::sleep_until(next);
+      }
+    });
+    threads.emplace_back([&, c] {  // reply reader, until 5 s without a reply after the flood
+      const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
+      MotionReply reply;
+      auto quiet_since = std::chrono::steady_clock::now();
+      while (sending.load() || std::chrono::steady_clock::now() - quiet_since < Seconds(5)) {
+        if (!clients[c].client->next_reply(reply, Seconds(0.05))) continue;
+        if ((reply.request_id & 0xff000000u) != base) continue;
+        clients[c].first_reply.emplace(reply.request_id, reply);
+        if (!sending.load() && clients[c].first_reply.size() >= clients[c].sent) break;
+        quiet_since = std::chrono::steady_clock::now();
+      }
+    });
+  }
+  threads[0].join();
+  threads[2].join();
+  sending.store(false);
+  threads[1].join();
+  threads[3].join();
+  ASSERT_TRUE(observer.next_status(after, counters, Seconds(20)));
+
+  for (int c = 0; c < kClients; ++c) {
+    uint32_t accepted = 0;
+    uint32_t rejected = 0;
+    uint32_t unanswered = 0;
+    const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
+    for (uint32_t i = 1; i <= clients[c].attempted; ++i) {
+      if (!clients[c].written[i - 1]) continue;
+      auto it = clients[c].first_reply.find(base + i);
+      if (it == clients[c].first_reply.end()) {
+        ++unanswered;
+        continue;
+      }
+      const MotionReply& reply = it->second;
+      if (reply.kind == ReplyKind::kRejected) {
+        ++rejected;
+        EXPECT_FALSE(reason_text(reply.reason).empty());
+      } else {
+        ++accepted;  // accepted or already completed (hold completes at once)
+      }
+    }
+    std::printf(
+        "flood client %d: %u attempted in 2 s, %u written, %u accepted, %u rejected, %u "
+        "unanswered\n",
+        c, clients[c].attempted, clients[c].sent, accepted, rejected, unanswered);
+    EXPECT_GT(clients[c].sent, 1000u);
+    EXPECT_GT(accepted + rejected, 1000u);  // the daemon kept answering through the flood
+    EXPECT_GT(rejected, 0u);
+  }
+  const uint64_t ticks = after.loop.ticks - before.loop.ticks;
+  const uint64_t overruns = after.loop.overruns - before.loop.overruns;
+  std::printf("loop during the flood: %llu ticks, %llu overruns; bridge rejected %llu\n",
+              static_cast<unsigned long long>(ticks), static_cast<unsigned long long>(overruns),
+              static_cast<unsigned long long>(counters.rejected_requests));
+  EXPECT_LE(overruns * 20, ticks);
+  EXPECT_GT(counters.rejected_requests, 0u);
+  EXPECT_TRUE(daemon.running());
+  const CommandResult r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
+// backend: external: helixd drives helix-sim-driver over <prefix>/driver/... topics.
+TEST(HelixdOverDds, ExternalDriverBackendFollowsTheCommands) {
+  const DdsSettings settings = dds_test_settings(164, "t164");
+  Child driver({kBin + "/helix-sim-driver", "--domain", "164", "--prefix", "t164"},
+               ::testing::TempDir() + "sim_driver_164.log");
+  Daemon daemon(164, "t164", "external");
+  CommandResult r = run(daemon.ctl("status"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  r = run(daemon.ctl("move-joints --deg 10 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  r = run(daemon.ctl("state"));
+  EXPECT_NE(r.output.find("q 0.17"), std::string::npos) << r.output;
+  EXPECT_TRUE(driver.running());
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+  EXPECT_EQ(driver.stop(), 0);
+}
+
+}  // namespace
+}  // namespace helix::dds
