@@ -4,3 +4,7 @@ helix_add_test(test_qp_solver
 helix_add_test(test_tool_tip_controller
   SOURCES test_tool_tip_controller.cpp
   LIBS helix::planners helix::config)
+
+helix_add_test(test_ik_solvers
+  SOURCES test_ik_solvers.cpp
+  LIBS helix::planners helix::config)
