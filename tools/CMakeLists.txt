@@ -29,3 +29,8 @@ if(HELIX_BUILD_DAEMON)
       HELIX_BIN_DIR="${CMAKE_BINARY_DIR}/bin" HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+
+# Side-by-side benchmarks (Google Benchmark, Orocos KDL): tools/bench.
+if(HELIX_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,196 @@
+// The TRAC-IK protocol on the Panda, helix's solvers and KDL's side by side in one run:
+// `count` seeded random configurations uniform inside the joint limits, targets = their FK,
+// every solver seeded at the middle of the joint ranges, success = position error < 1e-5 m and
+// rotation error < 1e-5 rad with the solution inside the limits, budget 5 ms per target.
+// Prints a markdown table. A plain executable (not Google Benchmark): each solve is timed once,
+// and the distribution (median, p99) is the result.
+//
+// Times are this thread's CPU time per solve (CLOCK_THREAD_CPUTIME_ID).
+// How the 5 ms budget is applied:
+//   best             its own time budget (thread CPU time inside solve()), plus iteration caps;
+//   newton, dls      "as they are": no restarts, no limits, 100 iterations, tolerance 1e-6;
+//                    a solve over 5 ms would count as a failure (none come close);
+//   KDL NR_JL, LMA   an iteration cap (NR_JL maxiter, LMA maxiter; KDL has no clock), AND any
+//                    solve whose measured time exceeds 5 ms is counted as a failure (its time
+//                    is still reported as measured, so the mean is not flattered either way).
+//                    NR_JL: ChainFkSolverPos_recursive + ChainIkSolverVel_pinv, eps 1e-5.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <time.h>
+
+#include <cstdio>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "config/robot_model_loader.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/planners/ik_best.hpp"
+#include "helix/planners/ik_dls.hpp"
+#include "helix/planners/ik_newton.hpp"
+#include "kdl_chain.hpp"
+
+namespace {
+
+using namespace helix;
+constexpr int kN = 7;
+constexpr double kSuccessTolerance = 1e-5;
+constexpr double kBudgetUs = 5000.0;
+
+struct Row {
+  std::string name;
+  std::vector<double> times_us;
+  int successes = 0;
+};
+
+// Thread CPU time: the machine is shared (2 cores, parallel builds), and wall time would charge
+// preemption to whichever solver was running.
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
+bool success(const ArmModel<kN>& model, const Mat4& T_sd, const JointVector<kN>& q) {
+  if (!q.allFinite() || !within_limits(model, q)) return false;
+  double position_error = 0.0;
+  double rotation_error = 0.0;
+  pose_errors(fk_space(model, q), T_sd, position_error, rotation_error);
+  return position_error < kSuccessTolerance && rotation_error < kSuccessTolerance;
+}
+
+template <typename Solve>
+Row run(const std::string& name, const ArmModel<kN>& model, const std::vector<Mat4>& targets, Solve&& solve) {
+  Row row;
+  row.name = name;
+  row.times_us.reserve(targets.size());
+  for (const Mat4& T_sd : targets) {
+    const double start = thread_cpu_us();
+    const JointVector<kN> q = solve(T_sd);
+    const double us = thread_cpu_us() - start;
+    row.times_us.push_back(us);
+    if (us <= kBudgetUs && success(model, T_sd, q)) ++row.successes;
+  }
+  return row;
+}
+
+void print(const std::vector<Row>& rows, size_t count) {
+  std::printf("| solver | success %% | mean us | median us | p99 us |\n");
+  std::printf("|---|---:|---:|---:|---:|\n");
+  for (const Row& r : rows) {
+    std::vector<double> t = r.times_us;
+    std::sort(t.begin(), t.end());
+    double mean = 0.0;
+    for (double v : t) mean += v;
+    mean /= static_cast<double>(t.size());
+    const double median = t[t.size() / 2];
+    const double p99 = t[std::min(t.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(t.size())))];
+    std::printf("| %s | %.2f | %.1f | %.1f | %.1f |\n", r.name.c_str(),
+                100.0 * r.successes / static_cast<double>(count), mean, median, p99);
+  }
+}
+
+double mean_of(const Row& r) {
+  double mean = 0.0;
+  for (double v : r.times_us) mean += v;
+  return mean / static_cast<double>(r.times_us.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"IK benchmark on the TRAC-IK protocol: helix best/newton/dls vs KDL NR_JL/LMA"};
+  size_t count = 10000;
+  std::string config = HELIX_DEFAULT_CONFIG;
+  std::string tool = "flange";
+  int kdl_nr_jl_iterations = 300;
+  int kdl_lma_iterations = 500;
+  app.add_option("--count", count, "number of random targets")->capture_default_str();
+  app.add_option("--config", config, "robot model file")->capture_default_str();
+  app.add_option("--tool", tool, "tool")->capture_default_str();
+  app.add_option("--kdl-nr-jl-maxiter", kdl_nr_jl_iterations, "KDL NR_JL iteration cap")->capture_default_str();
+  app.add_option("--kdl-lma-maxiter", kdl_lma_iterations, "KDL LMA iteration cap")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (count == 0) count = 1;
+
+  const ArmModel<kN> model = make_arm_model<kN>(config::load_robot_model(config), tool);
+  std::mt19937_64 rng(20261212);
+  std::vector<Mat4> targets;
+  targets.reserve(count);
+  for (size_t k = 0; k < count; ++k) {
+    JointVector<kN> q;
+    for (int i = 0; i < kN; ++i) {
+      q(i) = std::uniform_real_distribution<double>(model.q_min_rad(i), model.q_max_rad(i))(rng);
+    }
+    targets.push_back(fk_space(model, q));
+  }
+  const JointVector<kN> q_mid = 0.5 * (model.q_min_rad + model.q_max_rad);
+
+  std::vector<Row> rows;
+  {
+    IkBestOptions options;
+    options.time_budget_us = kBudgetUs;
+    options.budget_in_thread_cpu_time = true;
+    IkBest<kN> solver(model, options);
+    rows.push_back(run("helix best", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+  }
+  IkOptions as_they_are;
+  as_they_are.tolerance = 1e-6;
+  as_they_are.max_iterations = 100;
+  {
+    IkNewton<kN> solver(model, as_they_are);
+    rows.push_back(run("helix newton (seed 1.6)", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+  }
+  {
+    IkDls<kN> solver(model, as_they_are);
+    rows.push_back(run("helix dls (seed 1.17)", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+  }
+
+  const KDL::Chain chain = bench::make_z_chain(model);
+  const KDL::JntArray q_min = bench::to_kdl<kN>(model.q_min_rad);
+  const KDL::JntArray q_max = bench::to_kdl<kN>(model.q_max_rad);
+  const KDL::JntArray q_init = bench::to_kdl<kN>(q_mid);
+  {
+    // The chain must reproduce helix's pose, or the comparison means nothing.
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::Frame F;
+    fk.JntToCart(q_init, F);
+    if (!(bench::from_kdl(F) - fk_space(model, q_mid)).isZero(1e-12)) {
+      std::fprintf(stderr, "bench_ik: the KDL chain does not reproduce helix's FK\n");
+      return 1;
+    }
+  }
+  {
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainIkSolverVel_pinv vel(chain);
+    KDL::ChainIkSolverPos_NR_JL solver(chain, q_min, q_max, fk, vel, static_cast<unsigned>(kdl_nr_jl_iterations), 1e-5);
+    KDL::JntArray q_out(kN);
+    rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, [&](const Mat4& T) {
+      solver.CartToJnt(q_init, bench::to_kdl(T), q_out);
+      return JointVector<kN>(q_out.data);
+    }));
+  }
+  {
+    // Unit weights: LMA stops on the weighted error norm, and its default rotation weight 0.1
+    // would stop it at rotation errors up to 1e-4 rad, outside the success criterion.
+    Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
+    KDL::ChainIkSolverPos_LMA solver(chain, weights, 1e-5, kdl_lma_iterations);
+    KDL::JntArray q_out(kN);
+    rows.push_back(run("KDL ChainIkSolverPos_LMA", model, targets, [&](const Mat4& T) {
+      solver.CartToJnt(q_init, bench::to_kdl(T), q_out);
+      return JointVector<kN>(q_out.data);
+    }));
+  }
+
+  std::printf("TRAC-IK protocol, %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, LMA maxiter %d\n\n",
+              count, tool.c_str(), kBudgetUs, kdl_nr_jl_iterations, kdl_lma_iterations);
+  print(rows, count);
+  const double best_mean = mean_of(rows[0]);
+  std::printf("\nmean time KDL NR_JL / helix best: %.1fx; KDL LMA / helix best: %.1fx\n",
+              mean_of(rows[3]) / best_mean, mean_of(rows[4]) / best_mean);
+  return 0;
+}
