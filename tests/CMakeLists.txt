@@ -4,8 +4,19 @@ include(GoogleTest)
 add_library(helix_test_support STATIC support/allocation_counter.cpp)
 target_include_directories(helix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# Fixtures shared with the other sessions of this workplace: tests read them in place.
-get_filename_component(HELIX_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
+# Real calibration data sets live beside the project (../shared/fixtures) and are read in place,
+# never copied in. Override with -DHELIX_FIXTURES_DIR=... or the environment variable of that name.
+if(NOT HELIX_FIXTURES_DIR)
+  if(DEFINED ENV{HELIX_FIXTURES_DIR})
+    set(HELIX_FIXTURES_DIR "$ENV{HELIX_FIXTURES_DIR}")
+  else()
+    get_filename_component(HELIX_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
+  endif()
+endif()
+if(NOT EXISTS "${HELIX_FIXTURES_DIR}/README.md")
+  message(WARNING "helix: calibration fixtures not found at ${HELIX_FIXTURES_DIR}: the calibration "
+                  "tests will fail. Set HELIX_FIXTURES_DIR to the shared/fixtures folder.")
+endif()
 
 # helix_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, its tests registered with CTest.
 function(helix_add_test name)
