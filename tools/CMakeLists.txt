@@ -3,10 +3,11 @@ add_executable(helix
   helix/main.cpp
   helix/cli_common.cpp
   helix/kin_command.cpp
+  helix/ik_command.cpp
   helix/calib_command.cpp
   helix/plot_command.cpp
   helix/trace_csv.cpp)
-target_link_libraries(helix PRIVATE helix::kinematics helix::calibration helix::config CLI11::CLI11)
+target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config CLI11::CLI11)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
 # python3-matplotlib; a python3 earlier on PATH (pyenv) may not, hence the absolute path.

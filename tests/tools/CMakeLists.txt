@@ -7,3 +7,7 @@ helix_add_test(test_plot_command
   SOURCES test_plot_command.cpp
   LIBS EXPAT::EXPAT)
 add_dependencies(test_plot_command helix)
+# Runs the helix binary: `helix ik --batch` on good and bad lines.
+helix_add_test(test_ik_command
+  SOURCES test_ik_command.cpp)
+add_dependencies(test_ik_command helix)
