@@ -18,7 +18,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
-  if (fd < 0) throw InputError(path, 0, "", std::string("cannot create a temporary file: ") + std::strerror(errno));
+  if (fd < 0)
+    throw InputError(path, 0, "", std::string("cannot create a temporary file: ") + std::strerror(errno));
   const std::string temp(name.data());
   auto fail = [&](const char* what) {
     const int saved = errno;
@@ -48,7 +49,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     const int saved = errno;
     ::unlink(temp.c_str());
-    throw InputError(path, 0, "", std::string("cannot rename the temporary file into place: ") + std::strerror(saved));
+    throw InputError(path, 0, "",
+                     std::string("cannot rename the temporary file into place: ") + std::strerror(saved));
   }
 }
 

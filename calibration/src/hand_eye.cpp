@@ -29,7 +29,8 @@ Eigen::Matrix4d motion_matrix(const Eigen::Vector4d& qa, const Eigen::Vector4d& 
   return M;
 }
 
-Eigen::Vector4d smallest_singular_vector(const std::vector<Eigen::Vector4d>& qa, const std::vector<Eigen::Vector4d>& qb,
+Eigen::Vector4d smallest_singular_vector(const std::vector<Eigen::Vector4d>& qa,
+                                         const std::vector<Eigen::Vector4d>& qb,
                                          const std::vector<bool>& use) {
   int rows = 0;
   for (bool u : use) rows += u ? 4 : 0;
@@ -46,7 +47,8 @@ Eigen::Vector4d smallest_singular_vector(const std::vector<Eigen::Vector4d>& qa,
 
 }  // namespace
 
-HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>& B, const ErrorContext& where) {
+HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>& B,
+                             const ErrorContext& where) {
   if (A.size() != B.size()) {
     where.fail("mismatched motion counts: " + std::to_string(A.size()) + " robot motions, " +
                std::to_string(B.size()) + " camera motions");
@@ -62,7 +64,8 @@ HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>
   }
   bool spans = false;
   for (size_t i = 0; i < axes.size() && !spans; ++i) {
-    for (size_t j = i + 1; j < axes.size() && !spans; ++j) spans = axes[i].cross(axes[j]).norm() > kMinAxisSine;
+    for (size_t j = i + 1; j < axes.size() && !spans; ++j)
+      spans = axes[i].cross(axes[j]).norm() > kMinAxisSine;
   }
   if (!spans) {
     where.fail("hand-eye calibration needs at least two motions with non-parallel rotation axes (got " +
@@ -85,7 +88,8 @@ HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>
     // Near pi, w >= 0 does not decide the pairing: keep the sign that the first estimate fits.
     for (size_t k = 0; k < n; ++k) {
       if (clear[k]) continue;
-      if ((motion_matrix(qa[k], -qb[k]) * qx).norm() < (motion_matrix(qa[k], qb[k]) * qx).norm()) qb[k] = -qb[k];
+      if ((motion_matrix(qa[k], -qb[k]) * qx).norm() < (motion_matrix(qa[k], qb[k]) * qx).norm())
+        qb[k] = -qb[k];
     }
     qx = smallest_singular_vector(qa, qb, all);
   }
@@ -98,10 +102,10 @@ HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>
     C.block<3, 3>(r, 0) = A[k].topLeftCorner<3, 3>() - Mat3::Identity();
     d.segment<3>(r) = R_X * B[k].topRightCorner<3, 1>() - A[k].topRightCorner<3, 1>();
   }
-  const Vec3 p_X = C.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(d);
+  const Vec3 p_hand_eye = C.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(d);
 
   HandEyeResult out;
-  out.X = make_transform(R_X, p_X);
+  out.X = make_transform(R_X, p_hand_eye);
   out.motions = static_cast<int>(n);
   double rot_sq = 0.0;
   for (size_t k = 0; k < n; ++k) {
@@ -111,7 +115,7 @@ HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>
     rot_sq += angle * angle;
   }
   out.rotation_rms_rad = std::sqrt(rot_sq / static_cast<double>(n));
-  out.translation_rms = std::sqrt((C * p_X - d).squaredNorm() / static_cast<double>(n));
+  out.translation_rms = std::sqrt((C * p_hand_eye - d).squaredNorm() / static_cast<double>(n));
   return out;
 }
 
@@ -138,11 +142,13 @@ std::vector<Mat4> read_pose_file(const std::string& path) {
   return poses;
 }
 
-std::vector<Mat4> select_poses(const std::vector<Mat4>& poses, const std::vector<int>& one_based, const ErrorContext& where) {
+std::vector<Mat4> select_poses(const std::vector<Mat4>& poses, const std::vector<int>& one_based,
+                               const ErrorContext& where) {
   std::vector<Mat4> out;
   for (int i : one_based) {
     if (i < 1 || i > static_cast<int>(poses.size())) {
-      where.fail("configuration " + std::to_string(i) + " is out of range 1.." + std::to_string(poses.size()));
+      where.fail("configuration " + std::to_string(i) + " is out of range 1.." +
+                 std::to_string(poses.size()));
     }
     out.push_back(poses[static_cast<size_t>(i - 1)]);
   }

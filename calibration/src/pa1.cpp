@@ -15,7 +15,8 @@ void expect_count(const std::string& path, const char* field, Eigen::Index got, 
                   const std::string& body_path) {
   if (got != want) {
     throw InputError(path, 1, field,
-                     "expected " + std::to_string(want) + " markers to match " + body_path + ", got " + std::to_string(got));
+                     "expected " + std::to_string(want) + " markers to match " + body_path + ", got " +
+                         std::to_string(got));
   }
 }
 
@@ -46,17 +47,21 @@ std::vector<Points> expected_c(const CalBody& body, const CalReadings& readings,
   out.reserve(readings.D.size());
   for (size_t k = 0; k < readings.D.size(); ++k) {
     const Mat4 F_D = register_points(body.d, readings.D[k], method,
-                                     frame_context(readings_path, readings.frame_lines, k, "D")).F;
+                                     frame_context(readings_path, readings.frame_lines, k, "D"))
+                         .F;
     const Mat4 F_A = register_points(body.a, readings.A[k], method,
-                                     frame_context(readings_path, readings.frame_lines, k, "A")).F;
+                                     frame_context(readings_path, readings.frame_lines, k, "A"))
+                         .F;
     const Mat4 F = compose(inverse_transform(F_D), F_A);
     out.push_back((F.topLeftCorner<3, 3>() * body.c).colwise() + F.topRightCorner<3, 1>());
   }
   return out;
 }
 
-PivotResult em_pivot(const EmPivotReadings& readings, RegistrationMethod method, const std::string& readings_path) {
-  return pivot_from_markers(readings.G, method, {readings_path, readings.frame_lines.empty() ? 0 : readings.frame_lines[0], "G"});
+PivotResult em_pivot(const EmPivotReadings& readings, RegistrationMethod method,
+                     const std::string& readings_path) {
+  return pivot_from_markers(readings.G, method,
+                            {readings_path, readings.frame_lines.empty() ? 0 : readings.frame_lines[0], "G"});
 }
 
 PivotResult optical_pivot(const CalBody& body, const OptPivotReadings& readings, RegistrationMethod method,
@@ -65,11 +70,14 @@ PivotResult optical_pivot(const CalBody& body, const OptPivotReadings& readings,
   H_em.reserve(readings.H.size());
   for (size_t k = 0; k < readings.H.size(); ++k) {
     const Mat4 F_D = register_points(body.d, readings.D[k], method,
-                                     frame_context(readings_path, readings.frame_lines, k, "D")).F;
+                                     frame_context(readings_path, readings.frame_lines, k, "D"))
+                         .F;
     const Mat4 F_D_inv = inverse_transform(F_D);
-    H_em.push_back((F_D_inv.topLeftCorner<3, 3>() * readings.H[k]).colwise() + F_D_inv.topRightCorner<3, 1>());
+    H_em.push_back((F_D_inv.topLeftCorner<3, 3>() * readings.H[k]).colwise() +
+                   F_D_inv.topRightCorner<3, 1>());
   }
-  return pivot_from_markers(H_em, method, {readings_path, readings.frame_lines.empty() ? 0 : readings.frame_lines[0], "H"});
+  return pivot_from_markers(H_em, method,
+                            {readings_path, readings.frame_lines.empty() ? 0 : readings.frame_lines[0], "H"});
 }
 
 Pa1Result run_pa1(const Pa1Inputs& inputs, const std::string& output_name, RegistrationMethod method) {
@@ -83,7 +91,8 @@ Pa1Result run_pa1(const Pa1Inputs& inputs, const std::string& output_name, Regis
   return r;
 }
 
-Pa1Comparison compare_output1(const Output1& computed, const Output1& reference, const std::string& reference_path) {
+Pa1Comparison compare_output1(const Output1& computed, const Output1& reference,
+                              const std::string& reference_path) {
   if (computed.C_expected.size() != reference.C_expected.size()) {
     throw InputError(reference_path, 1, "N_frames",
                      "reference has " + std::to_string(reference.C_expected.size()) + " frames, computed " +
@@ -97,7 +106,8 @@ Pa1Comparison compare_output1(const Output1& computed, const Output1& reference,
     const Points& ref = reference.C_expected[k];
     if (got.cols() != ref.cols()) {
       throw InputError(reference_path, 1, "N_C",
-                       "reference has " + std::to_string(ref.cols()) + " points a frame, computed " + std::to_string(got.cols()));
+                       "reference has " + std::to_string(ref.cols()) + " points a frame, computed " +
+                           std::to_string(got.cols()));
     }
     const Eigen::RowVectorXd sq = (got - ref).colwise().squaredNorm();
     sum_sq += sq.sum();

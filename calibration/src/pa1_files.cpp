@@ -16,12 +16,14 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 // Reads the header "count_1, ..., count_n, NAME" and returns the counts.
-std::vector<int> read_header(TextLines& lines, const std::vector<std::string>& count_names, std::string& name) {
+std::vector<int> read_header(TextLines& lines, const std::vector<std::string>& count_names,
+                             std::string& name) {
   const std::string expected = "a header '" + join(count_names) + "'";
   const std::vector<std::string> fields = split_fields(lines.next("header", expected), ',');
   if (fields.size() != count_names.size() + 1) {
-    lines.here("header").fail("expected " + std::to_string(count_names.size() + 1) + " comma-separated fields '" +
-                              join(count_names) + "', got " + std::to_string(fields.size()));
+    lines.here("header").fail("expected " + std::to_string(count_names.size() + 1) +
+                              " comma-separated fields '" + join(count_names) + "', got " +
+                              std::to_string(fields.size()));
   }
   std::vector<int> counts;
   for (size_t i = 0; i < count_names.size(); ++i) {
@@ -44,15 +46,19 @@ std::vector<int> read_header(TextLines& lines, const std::vector<std::string>& c
 }
 
 Vec3 read_point(TextLines& lines, const std::string& field) {
-  const std::vector<std::string> fields = split_fields(lines.next(field, "a line 'x, y, z' of " + field), ',');
+  const std::vector<std::string> fields =
+      split_fields(lines.next(field, "a line 'x, y, z' of " + field), ',');
   const ErrorContext where = lines.here(field);
-  if (fields.size() != 3) where.fail("expected 3 comma-separated numbers 'x, y, z', got " + std::to_string(fields.size()) + " fields");
+  if (fields.size() != 3)
+    where.fail("expected 3 comma-separated numbers 'x, y, z', got " + std::to_string(fields.size()) +
+               " fields");
   return {parse_number(fields[0], where), parse_number(fields[1], where), parse_number(fields[2], where)};
 }
 
 Points read_points(TextLines& lines, int count, const std::string& field) {
   Points P(3, count);
-  for (int i = 0; i < count; ++i) P.col(i) = read_point(lines, field + " point " + std::to_string(i + 1) + " of " + std::to_string(count));
+  for (int i = 0; i < count; ++i)
+    P.col(i) = read_point(lines, field + " point " + std::to_string(i + 1) + " of " + std::to_string(count));
   return P;
 }
 
@@ -132,7 +138,8 @@ Output1 read_output1(const std::string& path) {
   const std::vector<int> n = read_header(lines, {"N_C", "N_frames"}, out.name);
   out.em_post = read_point(lines, "EM pivot post");
   out.optical_post = read_point(lines, "optical pivot post");
-  for (int k = 0; k < n[1]; ++k) out.C_expected.push_back(read_points(lines, n[0], frame_field("C_expected", k, n[1])));
+  for (int k = 0; k < n[1]; ++k)
+    out.C_expected.push_back(read_points(lines, n[0], frame_field("C_expected", k, n[1])));
   expect_end(lines, std::to_string(n[1]) + " frames");
   return out;
 }
@@ -146,8 +153,10 @@ std::string format_output1(const Output1& output) {
     if (frame.cols() != n_c) where.fail("frames have different numbers of C_expected points");
     if (!frame.allFinite()) where.fail("a C_expected value is not finite");
   }
-  if (!output.em_post.allFinite() || !output.optical_post.allFinite()) where.fail("a pivot post is not finite");
-  std::string out = std::to_string(n_c) + ", " + std::to_string(output.C_expected.size()) + ", " + output.name + "\n";
+  if (!output.em_post.allFinite() || !output.optical_post.allFinite())
+    where.fail("a pivot post is not finite");
+  std::string out =
+      std::to_string(n_c) + ", " + std::to_string(output.C_expected.size()) + ", " + output.name + "\n";
   append_point(out, output.em_post);
   append_point(out, output.optical_post);
   for (const Points& frame : output.C_expected) {
@@ -156,6 +165,8 @@ std::string format_output1(const Output1& output) {
   return out;
 }
 
-void write_output1(const std::string& path, const Output1& output) { write_file_atomically(path, format_output1(output)); }
+void write_output1(const std::string& path, const Output1& output) {
+  write_file_atomically(path, format_output1(output));
+}
 
 }  // namespace helix::calibration

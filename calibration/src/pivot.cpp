@@ -27,9 +27,10 @@ PivotResult pivot_calibration(const std::vector<Mat4>& frames, const ErrorContex
     rhs.segment<3>(3 * k) = -F.topRightCorner<3, 1>();
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::VectorXd& s = svd.singularValues();
   if (s(5) <= kRankRatio * s(0)) {
-    where.fail("the pivot rotations do not determine the tip: they need at least two different rotation axes");
+    where.fail(
+        "the pivot rotations do not determine the tip: they need at least two different rotation axes");
   }
   const Eigen::VectorXd x = svd.solve(rhs);
   PivotResult out{x.head<3>(), x.tail<3>(), 0.0};

@@ -14,14 +14,18 @@ Points read_point_file(const std::string& path) {
 }
 
 std::vector<Points> read_marker_frames(const std::string& path, int per_frame) {
-  if (per_frame < 3) throw InputError(path, 0, "per-frame", "a frame needs at least 3 markers, got " + std::to_string(per_frame));
+  if (per_frame < 3)
+    throw InputError(path, 0, "per-frame",
+                     "a frame needs at least 3 markers, got " + std::to_string(per_frame));
   const Points all = read_point_file(path);
   if (all.cols() % per_frame != 0) {
-    throw InputError(path, 0, "per-frame",
-                     std::to_string(all.cols()) + " points do not split into frames of " + std::to_string(per_frame));
+    throw InputError(
+        path, 0, "per-frame",
+        std::to_string(all.cols()) + " points do not split into frames of " + std::to_string(per_frame));
   }
   std::vector<Points> frames;
-  for (Eigen::Index k = 0; k < all.cols() / per_frame; ++k) frames.push_back(all.middleCols(k * per_frame, per_frame));
+  for (Eigen::Index k = 0; k < all.cols() / per_frame; ++k)
+    frames.push_back(all.middleCols(k * per_frame, per_frame));
   return frames;
 }
 

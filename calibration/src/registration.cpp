@@ -19,14 +19,15 @@ void check_spread(const Points& P, const char* which, const ErrorContext& where)
   const Eigen::Vector3d s = Eigen::JacobiSVD<Points>(centred).singularValues();
   if (s(0) <= kCoincidentSpread) where.fail(std::string("the ") + which + " points all coincide");
   if (s(1) <= kCollinearRatio * s(0)) {
-    where.fail(std::string("the ") + which + " points are collinear: the rotation about their line is undetermined");
+    where.fail(std::string("the ") + which +
+               " points are collinear: the rotation about their line is undetermined");
   }
 }
 
 Mat3 rotation_svd(const Mat3& H) {
   const Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Mat3 V = svd.matrixV();
-  const Mat3 U = svd.matrixU();
+  const Mat3& U = svd.matrixU();
   // A reflection fits better than any rotation when the data is planar or very noisy: flip
   // the axis of the smallest singular value to get the best proper rotation (Arun, Umeyama).
   if ((V * U.transpose()).determinant() < 0.0) V.col(2) = -V.col(2);
@@ -72,9 +73,12 @@ RegistrationMethod parse_registration_method(const std::string& name, const Erro
 
 const char* to_string(RegistrationMethod method) {
   switch (method) {
-    case RegistrationMethod::kSvd: return "svd";
-    case RegistrationMethod::kQuaternion: return "quaternion";
-    case RegistrationMethod::kEigen: return "eigen";
+    case RegistrationMethod::kSvd:
+      return "svd";
+    case RegistrationMethod::kQuaternion:
+      return "quaternion";
+    case RegistrationMethod::kEigen:
+      return "eigen";
   }
   return "?";
 }
@@ -85,7 +89,8 @@ void check_registration_input(const Points& from, const Points& to, const ErrorC
                std::to_string(to.cols()) + " target points");
   }
   if (from.cols() < 3) {
-    where.fail("fewer than 3 points (got " + std::to_string(from.cols()) + "): a rigid frame needs 3 non-collinear points");
+    where.fail("fewer than 3 points (got " + std::to_string(from.cols()) +
+               "): a rigid frame needs 3 non-collinear points");
   }
   if (!from.allFinite() || !to.allFinite()) where.fail("a coordinate is NaN or infinite");
   check_spread(from, "source", where);
@@ -103,9 +108,15 @@ Registration register_points(const Points& from, const Points& to, RegistrationM
 
   Mat3 R;
   switch (method) {
-    case RegistrationMethod::kSvd: R = rotation_svd(H); break;
-    case RegistrationMethod::kQuaternion: R = rotation_quaternion(a, b); break;
-    case RegistrationMethod::kEigen: R = rotation_g_matrix(H); break;
+    case RegistrationMethod::kSvd:
+      R = rotation_svd(H);
+      break;
+    case RegistrationMethod::kQuaternion:
+      R = rotation_quaternion(a, b);
+      break;
+    case RegistrationMethod::kEigen:
+      R = rotation_g_matrix(H);
+      break;
   }
   Registration out{make_transform(R, to_mean - R * from_mean), 0.0};
   const Points residual = (R * from).colwise() + out.F.topRightCorner<3, 1>() - to;

@@ -9,7 +9,7 @@ namespace helix::calibration {
 namespace {
 
 std::string trim(const std::string& s) {
-  const char* kSpace = " \t\r\n";
+  constexpr const char* kSpace = " \t\r\n";
   const size_t begin = s.find_first_not_of(kSpace);
   if (begin == std::string::npos) return {};
   return s.substr(begin, s.find_last_not_of(kSpace) - begin + 1);
@@ -86,14 +86,16 @@ std::vector<NumberRow> read_number_rows(const std::string& path, size_t count, c
     if (fields.empty()) continue;
     const ErrorContext here = lines.here(field);
     if (fields.size() != count) {
-      here.fail("expected " + std::to_string(count) + " numbers '" + layout + "', got " + std::to_string(fields.size()));
+      here.fail("expected " + std::to_string(count) + " numbers '" + layout + "', got " +
+                std::to_string(fields.size()));
     }
     NumberRow row{lines.line(), {}};
     for (const std::string& f : fields) row.values.push_back(parse_number(f, here));
     rows.push_back(std::move(row));
   }
   if (rows.empty()) {
-    throw InputError(path, lines.line() + 1, field, "file ends early: expected at least one line '" + layout + "'");
+    throw InputError(path, lines.line() + 1, field,
+                     "file ends early: expected at least one line '" + layout + "'");
   }
   return rows;
 }

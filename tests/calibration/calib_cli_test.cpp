@@ -77,7 +77,8 @@ TEST_F(CalibCli, Pa1WritesOutputInFixtureFormatAndCompares) {
 }
 
 TEST_F(CalibCli, Pa1HonoursOut) {
-  const CliRun r = run("calib pa1 --data '" + kPa1 + "' --name pa1-unknown-h --out '" + (dir_ / "h.txt").string() + "'");
+  const CliRun r =
+      run("calib pa1 --data '" + kPa1 + "' --name pa1-unknown-h --out '" + (dir_ / "h.txt").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "h.txt").substr(0, 18), "27, 8, h.txt\n  181");
   EXPECT_EQ(r.out.find("compared with"), std::string::npos);  // no reference for the unknown sets
@@ -92,7 +93,8 @@ TEST_F(CalibCli, MalformedInputLeavesNoFile) {
   for (int i = 0; i < 100 && std::getline(all, line); ++i) kept += line + "\n";
   std::ofstream(readings) << kept;
   const std::string out = (dir_ / "out" / "result.txt").string();
-  const CliRun r = run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-b --out '" + out + "'");
+  const CliRun r =
+      run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-b --out '" + out + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("pa1-debug-b-calreadings.txt:101: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("file ends early: expected a line 'x, y, z'"), std::string::npos) << r.err;
@@ -113,14 +115,17 @@ TEST_F(CalibCli, NonNumberInPivotFileLeavesNoFile) {
   std::ofstream(em) << text;
   const CliRun r = run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-c");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("pa1-debug-c-empivot.txt:5: 'G (frame 1 of 12) point 4 of 6': expected a finite number, got 'abc'"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "pa1-debug-c-empivot.txt:5: 'G (frame 1 of 12) point 4 of 6': expected a finite number, got 'abc'"),
+      std::string::npos)
       << r.err;
   EXPECT_EQ(files_in(dir_ / "out"), 0u);
 }
 
 TEST_F(CalibCli, HandEyePrintsXThenResiduals) {
-  const CliRun r = run("calib handeye --robot '" + kHandEye + "/robot_poses.txt' --camera '" + kHandEye + "/camera_poses.txt'");
+  const CliRun r = run("calib handeye --robot '" + kHandEye + "/robot_poses.txt' --camera '" + kHandEye +
+                       "/camera_poses.txt'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream lines(r.out);
   std::string line;
@@ -145,18 +150,20 @@ TEST_F(CalibCli, HandEyePrintsXThenResiduals) {
 TEST_F(CalibCli, RegisterAndPivotOnPlainFiles) {
   std::ofstream(dir_ / "from.txt") << "# x y z\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
   std::ofstream(dir_ / "to.txt") << "10, 20, 30\n10, 21, 30\n9, 20, 30\n10 20 31\n";
-  CliRun r = run("calib register --from '" + (dir_ / "from.txt").string() + "' --to '" + (dir_ / "to.txt").string() +
-              "' --method quaternion");
+  CliRun r = run("calib register --from '" + (dir_ / "from.txt").string() + "' --to '" +
+                 (dir_ / "to.txt").string() + "' --method quaternion");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "0.000000000 -1.000000000 0.000000000 10.000000000") << r.out;
 
   std::ofstream(dir_ / "line.txt") << "0 0 0\n1 1 1\n2 2 2\n";
-  r = run("calib register --from '" + (dir_ / "line.txt").string() + "' --to '" + (dir_ / "line.txt").string() + "'");
+  r = run("calib register --from '" + (dir_ / "line.txt").string() + "' --to '" +
+          (dir_ / "line.txt").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("source points are collinear"), std::string::npos) << r.err;
 
   std::ofstream(dir_ / "bad.txt") << "0 0 0\n1 0\n";
-  r = run("calib register --from '" + (dir_ / "bad.txt").string() + "' --to '" + (dir_ / "line.txt").string() + "'");
+  r = run("calib register --from '" + (dir_ / "bad.txt").string() + "' --to '" +
+          (dir_ / "line.txt").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("bad.txt:2: 'point': expected 3 numbers 'x y z', got 2"), std::string::npos) << r.err;
 
@@ -169,8 +176,8 @@ TEST_F(CalibCli, RegisterAndPivotOnPlainFiles) {
     const double w = qq[0] / n, x = qq[1] / n, y = qq[2] / n, z = qq[3] / n;
     // Third column of R(q) times 0.5 is R b_tip; p = post - R b_tip.
     const double rx = 2 * (x * z + w * y), ry = 2 * (y * z - w * x), rz = w * w - x * x - y * y + z * z;
-    poses << w << ' ' << x << ' ' << y << ' ' << z << ' ' << 1 - 0.5 * rx << ' ' << 2 - 0.5 * ry << ' ' << 3 - 0.5 * rz
-          << '\n';
+    poses << w << ' ' << x << ' ' << y << ' ' << z << ' ' << 1 - 0.5 * rx << ' ' << 2 - 0.5 * ry << ' '
+          << 3 - 0.5 * rz << '\n';
   }
   poses.close();
   r = run("calib pivot --frames '" + (dir_ / "poses.txt").string() + "'");

@@ -1,4 +1,6 @@
 // Hand-eye AX = XB against the seed's equations 2.7-2.9 on the fixture poses.
+#include "helix/calibration/hand_eye.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,14 +8,13 @@
 #include <numbers>
 #include <random>
 
-#include "helix/calibration/hand_eye.hpp"
-
 namespace helix::calibration {
 namespace {
 
 const std::string kDir = std::string(HELIX_FIXTURES_DIR) + "/handeye/";
 
-HandEyeResult solve_files(const std::string& robot, const std::string& camera, const std::vector<int>& configs = {}) {
+HandEyeResult solve_files(const std::string& robot, const std::string& camera,
+                          const std::vector<int>& configs = {}) {
   std::vector<Mat4> E = read_pose_file(kDir + robot);
   std::vector<Mat4> S = read_pose_file(kDir + camera);
   if (!configs.empty()) {
@@ -24,7 +25,8 @@ HandEyeResult solve_files(const std::string& robot, const std::string& camera, c
 }
 
 void print(const char* label, const HandEyeResult& r) {
-  std::printf("%s (rotation rms %.3g rad, translation rms %.3g)\n", label, r.rotation_rms_rad, r.translation_rms);
+  std::printf("%s (rotation rms %.3g rad, translation rms %.3g)\n", label, r.rotation_rms_rad,
+              r.translation_rms);
   for (int i = 0; i < 4; ++i) {
     std::printf("  %9.5f %9.5f %9.5f %9.5f\n", r.X(i, 0), r.X(i, 1), r.X(i, 2), r.X(i, 3));
   }
@@ -50,12 +52,12 @@ Mat4 seed_matrix(std::initializer_list<double> rows) {
   return T;
 }
 
-const Mat4 kSeed27 = seed_matrix({-0.0032, 1.0000, -0.0001, 0.1355, -0.0008, 0.0001, 1.0000, -0.9677, 1.0000, 0.0032,
-                                  0.0008, -0.3144});
-const Mat4 kSeed28 = seed_matrix({-0.0034, 1.0000, 0.0000, 0.1358, -0.0009, -0.0000, 1.0000, -0.9673, 1.0000, 0.0034,
-                                  0.0009, -0.3141});
-const Mat4 kSeed29 = seed_matrix({-0.0038, 1.0000, 0.0008, 0.2321, 0.0011, -0.0008, 1.0000, -0.5425, 1.0000, 0.0038,
-                                  -0.0011, 0.0391});
+const Mat4 kSeed27 = seed_matrix(
+    {-0.0032, 1.0000, -0.0001, 0.1355, -0.0008, 0.0001, 1.0000, -0.9677, 1.0000, 0.0032, 0.0008, -0.3144});
+const Mat4 kSeed28 = seed_matrix(
+    {-0.0034, 1.0000, 0.0000, 0.1358, -0.0009, -0.0000, 1.0000, -0.9673, 1.0000, 0.0034, 0.0009, -0.3141});
+const Mat4 kSeed29 = seed_matrix(
+    {-0.0038, 1.0000, 0.0008, 0.2321, 0.0011, -0.0008, 1.0000, -0.5425, 1.0000, 0.0038, -0.0011, 0.0391});
 
 TEST(HandEye, NoiseFreeDataGivesEquation27) {
   const HandEyeResult r = solve_files("robot_poses.txt", "camera_poses.txt");
@@ -72,9 +74,10 @@ TEST(HandEye, NoisyDataGivesEquation28) {
   // The seed: "The translation error is 6.28e-4", the distance to the noise-free solution.
   const double translation_error = (r.X.topRightCorner<3, 1>() - clean.X.topRightCorner<3, 1>()).norm();
   const double rotation_error_deg =
-      rotation_angle(clean.X.topLeftCorner<3, 3>().transpose() * r.X.topLeftCorner<3, 3>()) * 180.0 / std::numbers::pi;
-  std::printf("2.8 translation error %.4g (seed 6.28e-4), rotation error %.4g deg (seed 0.0135)\n", translation_error,
-              rotation_error_deg);
+      rotation_angle(clean.X.topLeftCorner<3, 3>().transpose() * r.X.topLeftCorner<3, 3>()) * 180.0 /
+      std::numbers::pi;
+  std::printf("2.8 translation error %.4g (seed 6.28e-4), rotation error %.4g deg (seed 0.0135)\n",
+              translation_error, rotation_error_deg);
   EXPECT_NEAR(translation_error, 6.28e-4, 5e-6);
   EXPECT_NEAR(rotation_error_deg, 0.0135, 5e-5);
 }
@@ -87,9 +90,10 @@ TEST(HandEye, HalfNoisyDataGivesEquation29) {
   expect_matches(r.X, kSeed29, "2.9");
   const double translation_error = (r.X.topRightCorner<3, 1>() - clean.X.topRightCorner<3, 1>()).norm();
   const double rotation_error_deg =
-      rotation_angle(clean.X.topLeftCorner<3, 3>().transpose() * r.X.topLeftCorner<3, 3>()) * 180.0 / std::numbers::pi;
-  std::printf("2.9 translation error %.4g (seed 0.5606), rotation error %.4g deg (seed 0.1238)\n", translation_error,
-              rotation_error_deg);
+      rotation_angle(clean.X.topLeftCorner<3, 3>().transpose() * r.X.topLeftCorner<3, 3>()) * 180.0 /
+      std::numbers::pi;
+  std::printf("2.9 translation error %.4g (seed 0.5606), rotation error %.4g deg (seed 0.1238)\n",
+              translation_error, rotation_error_deg);
   // X itself matches the seed's 2.9 to its 4 decimals, and the rotation error matches (0.1238
   // deg), but this distance comes out 0.5614, not the seed's 0.5606: the seed does not say which
   // reference it measured against (against the noisy full-data X it is 0.5608). Checked to 1e-3.
@@ -101,7 +105,8 @@ TEST(HandEye, RecoversKnownXFromSyntheticMotions) {
   std::mt19937_64 rng(42);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto random_pose = [&] {
-    return make_transform(exp3(Vec3(normal(rng), normal(rng), normal(rng))), Vec3(normal(rng), normal(rng), normal(rng)));
+    return make_transform(exp3(Vec3(normal(rng), normal(rng), normal(rng))),
+                          Vec3(normal(rng), normal(rng), normal(rng)));
   };
   for (int trial = 0; trial < 50; ++trial) {
     const Mat4 X = random_pose();
@@ -144,7 +149,8 @@ TEST(HandEye, RefusesParallelAxesAndTooFewMotions) {
       solve_hand_eye(A, B, {"poses.txt", 0, "motions"});
       ADD_FAILURE() << "accepted " << A.size() << " motions";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("at least two motions with non-parallel rotation axes"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("at least two motions with non-parallel rotation axes"),
+                std::string::npos)
           << e.what();
     }
   }

@@ -1,6 +1,5 @@
 // PA1 readers and writer: the fixture layout round-trips, and malformed files name their line.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -90,7 +89,8 @@ struct Malformed {
 };
 
 std::string calbody(int nd, int na, int nc) {
-  std::string s = std::to_string(nd) + ", " + std::to_string(na) + ", " + std::to_string(nc) + ", x-calbody.txt\n";
+  std::string s =
+      std::to_string(nd) + ", " + std::to_string(na) + ", " + std::to_string(nc) + ", x-calbody.txt\n";
   for (int i = 0; i < nd + na + nc; ++i) s += "    1.00,     2.00,   " + std::to_string(i) + ".00\n";
   return s;
 }
@@ -101,16 +101,21 @@ TEST(Pa1Files, MalformedCalbodyNamesLineAndExpectation) {
   std::string two_fields = calbody(2, 2, 2);
   two_fields.replace(two_fields.find(",   4.00"), 8, "");
   const Malformed cases[] = {
-      {"truncated", calbody(2, 2, 3).substr(0, calbody(2, 2, 3).rfind("    1.00")), 8, "file ends early: expected a line 'x, y, z' of c point 3 of 3"},
+      {"truncated", calbody(2, 2, 3).substr(0, calbody(2, 2, 3).rfind("    1.00")), 8,
+       "file ends early: expected a line 'x, y, z' of c point 3 of 3"},
       {"empty", "", 1, "file ends early: expected a header 'N_D, N_A, N_C, NAME'"},
-      {"missing header field", "2, 2, x-calbody.txt\n", 1, "'header': expected 4 comma-separated fields 'N_D, N_A, N_C, NAME', got 3"},
+      {"missing header field", "2, 2, x-calbody.txt\n", 1,
+       "'header': expected 4 comma-separated fields 'N_D, N_A, N_C, NAME', got 3"},
       {"count not a number", "2, two, 2, x.txt\n", 1, "'N_A': expected a positive integer count, got 'two'"},
       {"zero count", "2, 0, 2, x.txt\n", 1, "'N_A': expected a positive integer count, got '0'"},
       {"empty name", "2, 2, 2, \n", 1, "'NAME': expected the file name"},
       {"non-number", non_number, 5, "'a point 2 of 2': expected a finite number, got '2.x0'"},
-      {"two fields", two_fields, 6, "'c point 1 of 2': expected 3 comma-separated numbers 'x, y, z', got 2 fields"},
-      {"extra lines", calbody(2, 2, 2) + "1, 2, 3\n", 8, "unexpected data after the last line the header promised (6 points)"},
-      {"nan", "1, 1, 1, x.txt\n1, 2, 3\nnan, 1, 1\n1, 1, 1\n", 3, "'a point 1 of 1': expected a finite number, got 'nan'"},
+      {"two fields", two_fields, 6,
+       "'c point 1 of 2': expected 3 comma-separated numbers 'x, y, z', got 2 fields"},
+      {"extra lines", calbody(2, 2, 2) + "1, 2, 3\n", 8,
+       "unexpected data after the last line the header promised (6 points)"},
+      {"nan", "1, 1, 1, x.txt\n1, 2, 3\nnan, 1, 1\n1, 1, 1\n", 3,
+       "'a point 1 of 1': expected a finite number, got 'nan'"},
   };
   TempDir dir;
   for (const Malformed& c : cases) {
@@ -120,7 +125,8 @@ TEST(Pa1Files, MalformedCalbodyNamesLineAndExpectation) {
       ADD_FAILURE() << c.what << " accepted";
     } catch (const InputError& e) {
       EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(path + ":" + std::to_string(c.line) + ": "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path + ":" + std::to_string(c.line) + ": "), std::string::npos)
+          << e.what();
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.what << ": " << e.what();
     }
   }
@@ -135,7 +141,8 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 6);
-    EXPECT_NE(std::string(e.what()).find("expected a line 'x, y, z' of G (frame 3 of 3) point 1 of 2"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("expected a line 'x, y, z' of G (frame 3 of 3) point 1 of 2"),
+              std::string::npos)
         << e.what();
   }
   const std::string opt = dir.file("opt.txt", "1, 1, 1, opt.txt\n1,2,3\n");
@@ -152,8 +159,9 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 4);
-    EXPECT_NE(std::string(e.what()).find("'C (frame 1 of 1) point 1 of 1': expected 3 comma-separated numbers"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("'C (frame 1 of 1) point 1 of 1': expected 3 comma-separated numbers"),
+        std::string::npos)
         << e.what();
   }
   const std::string out1 = dir.file("o.txt", "1, 1, o.txt\n1,2,3\n");
@@ -187,7 +195,8 @@ TEST(Pa1Files, DegenerateFrameInPipelineNamesFileAndFrame) {
     expected_c(body, read_calreadings(path), RegistrationMethod::kSvd, path);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2: 'frame 1 D': the target points all coincide"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(path + ":2: 'frame 1 D': the target points all coincide"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -1,10 +1,10 @@
 // The PA1 pipeline against the seed's tables in 2.1.3, on the fixture data sets.
+#include "helix/calibration/pa1.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
-
-#include "helix/calibration/pa1.hpp"
 
 namespace helix::calibration {
 namespace {
@@ -33,8 +33,8 @@ TEST(Pa1, DebugSetsReproduceSeedTable) {
     const Pa1Result r = run_pa1(in, name + "-output1.txt");
     const std::string ref_path = kDir + "/" + name + "-output1.txt";
     const Pa1Comparison c = compare_output1(r.output, read_output1(ref_path), ref_path);
-    std::printf("%s  RMS C %.6f (seed %.4f)  EM %.6f (seed %.4f)  Opt %.6f (seed %.4f)\n", row.set, c.rms_c, row.rms_c,
-                c.em_post_rms, row.em_post, c.optical_post_rms, row.optical_post);
+    std::printf("%s  RMS C %.6f (seed %.4f)  EM %.6f (seed %.4f)  Opt %.6f (seed %.4f)\n", row.set, c.rms_c,
+                row.rms_c, c.em_post_rms, row.em_post, c.optical_post_rms, row.optical_post);
     EXPECT_NEAR(c.rms_c, row.rms_c, kFourDecimals) << row.set;
     EXPECT_NEAR(c.em_post_rms, row.em_post, kFourDecimals) << row.set;
     EXPECT_NEAR(c.optical_post_rms, row.optical_post, kFourDecimals) << row.set;
@@ -57,9 +57,9 @@ TEST(Pa1, UnknownSetsReproduceSeedTable) {
     const std::string name = std::string("pa1-unknown-") + row.set;
     const Pa1Result r = run_pa1(read_pa1_inputs(kDir, name), name + "-output1.txt");
     const Vec3 c1 = r.output.C_expected.front().col(0);
-    std::printf("%s  EM (%.4f, %.4f, %.4f)  Opt (%.4f, %.4f, %.4f)  C1 (%.4f, %.4f, %.4f)\n", row.set, r.em.b_post.x(),
-                r.em.b_post.y(), r.em.b_post.z(), r.optical.b_post.x(), r.optical.b_post.y(), r.optical.b_post.z(),
-                c1.x(), c1.y(), c1.z());
+    std::printf("%s  EM (%.4f, %.4f, %.4f)  Opt (%.4f, %.4f, %.4f)  C1 (%.4f, %.4f, %.4f)\n", row.set,
+                r.em.b_post.x(), r.em.b_post.y(), r.em.b_post.z(), r.optical.b_post.x(), r.optical.b_post.y(),
+                r.optical.b_post.z(), c1.x(), c1.y(), c1.z());
     // The table prints 2 decimals: 0.01 mm is the tolerance, twice the rounding.
     EXPECT_LT((r.em.b_post - row.em_post).cwiseAbs().maxCoeff(), 0.01) << row.set;
     EXPECT_LT((r.optical.b_post - row.optical_post).cwiseAbs().maxCoeff(), 0.01) << row.set;

@@ -1,9 +1,9 @@
 // Pivot calibration (seed 2.1.2) on synthetic frames with a known tip and post.
+#include "helix/calibration/pivot.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "helix/calibration/pivot.hpp"
 
 namespace helix::calibration {
 namespace {
@@ -49,7 +49,8 @@ TEST(Pivot, RefusesRotationsAboutOneAxis) {
     pivot_calibration(frames, {"em.txt", 2, "G"});
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("em.txt:2: 'G': the pivot rotations do not determine the tip"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("em.txt:2: 'G': the pivot rotations do not determine the tip"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_THROW(pivot_calibration({Mat4::Identity()}), InputError);

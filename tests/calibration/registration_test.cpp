@@ -1,12 +1,12 @@
 // Point-set registration: the three methods of the seed's 2.1.1 against each other and Eigen::umeyama.
+#include "helix/calibration/registration.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include "helix/calibration/registration.hpp"
 
 namespace helix::calibration {
 namespace {
@@ -28,7 +28,9 @@ Points random_points(std::mt19937_64& rng, int n) {
   return P;
 }
 
-Points apply(const Mat4& F, const Points& P) { return (F.topLeftCorner<3, 3>() * P).colwise() + F.topRightCorner<3, 1>(); }
+Points apply(const Mat4& F, const Points& P) {
+  return (F.topLeftCorner<3, 3>() * P).colwise() + F.topRightCorner<3, 1>();
+}
 
 double max_diff(const Mat4& a, const Mat4& b) { return (a - b).cwiseAbs().maxCoeff(); }
 

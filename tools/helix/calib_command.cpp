@@ -35,13 +35,14 @@ double printable(double v, double resolution) { return std::abs(v) < 0.5 * resol
 
 void print_matrix(const Mat4& T) {
   for (int r = 0; r < 4; ++r) {
-    std::printf("%.9f %.9f %.9f %.9f\n", printable(T(r, 0), 1e-9), printable(T(r, 1), 1e-9), printable(T(r, 2), 1e-9),
-                printable(T(r, 3), 1e-9));
+    std::printf("%.9f %.9f %.9f %.9f\n", printable(T(r, 0), 1e-9), printable(T(r, 1), 1e-9),
+                printable(T(r, 2), 1e-9), printable(T(r, 3), 1e-9));
   }
 }
 
 void print_vec(const char* label, const Vec3& v) {
-  std::printf("%s %.6f %.6f %.6f\n", label, printable(v.x(), 1e-6), printable(v.y(), 1e-6), printable(v.z(), 1e-6));
+  std::printf("%s %.6f %.6f %.6f\n", label, printable(v.x(), 1e-6), printable(v.y(), 1e-6),
+              printable(v.z(), 1e-6));
 }
 
 RegistrationMethod method_of(const CalibOptions& o) {
@@ -61,7 +62,8 @@ void run_pa1(const CalibOptions& o) {
   write_output1(out_path, r.output);
 
   std::printf("wrote %s (%zu frames of %ld C_expected points, registration %s)\n", out_path.c_str(),
-              r.output.C_expected.size(), static_cast<long>(r.output.C_expected.front().cols()), to_string(method));
+              r.output.C_expected.size(), static_cast<long>(r.output.C_expected.front().cols()),
+              to_string(method));
   print_vec("EM pivot post (EM tracker, mm):          ", r.em.b_post);
   print_vec("EM pivot tip (probe, mm):                ", r.em.b_tip);
   std::printf("EM pivot residual RMS (mm):               %.6f\n", r.em.rms_residual);
@@ -83,7 +85,8 @@ void run_register(const CalibOptions& o) {
   const Points to = read_point_file(o.to);
   const Registration r = register_points(from, to, method, {o.to, 0, "points"});
   print_matrix(r.F);
-  std::printf("rms residual %.9g (%ld points, %s)\n", r.rms_residual, static_cast<long>(from.cols()), to_string(method));
+  std::printf("rms residual %.9g (%ld points, %s)\n", r.rms_residual, static_cast<long>(from.cols()),
+              to_string(method));
 }
 
 void run_pivot(const CalibOptions& o) {
@@ -94,8 +97,10 @@ void run_pivot(const CalibOptions& o) {
   if (!o.frames.empty()) {
     r = pivot_calibration(read_pose_file(o.frames), {o.frames, 0, "frames"});
   } else {
-    if (o.per_frame <= 0) throw InputError("<command line>", 0, "--per-frame", "--markers needs --per-frame N");
-    r = pivot_from_markers(read_marker_frames(o.markers, o.per_frame), method_of(o), {o.markers, 0, "markers"});
+    if (o.per_frame <= 0)
+      throw InputError("<command line>", 0, "--per-frame", "--markers needs --per-frame N");
+    r = pivot_from_markers(read_marker_frames(o.markers, o.per_frame), method_of(o),
+                           {o.markers, 0, "markers"});
   }
   print_vec("b_tip", r.b_tip);
   print_vec("b_post", r.b_post);
@@ -106,8 +111,9 @@ void run_handeye(const CalibOptions& o) {
   std::vector<Mat4> E = read_pose_file(o.robot);
   std::vector<Mat4> S = read_pose_file(o.camera);
   if (E.size() != S.size()) {
-    throw InputError(o.camera, 0, "pose", "has " + std::to_string(S.size()) + " poses, " + o.robot + " has " +
-                                              std::to_string(E.size()));
+    throw InputError(
+        o.camera, 0, "pose",
+        "has " + std::to_string(S.size()) + " poses, " + o.robot + " has " + std::to_string(E.size()));
   }
   if (!o.configs.empty()) {
     E = select_poses(E, o.configs, {"<command line>", 0, "--configs"});
@@ -121,7 +127,8 @@ void run_handeye(const CalibOptions& o) {
 }
 
 void add_method(CLI::App& sub, CalibOptions& o) {
-  sub.add_option("--method", o.method, "point registration: svd (Arun), quaternion (Horn, M_i), eigen (G matrix)")
+  sub.add_option("--method", o.method,
+                 "point registration: svd (Arun), quaternion (Horn, M_i), eigen (G matrix)")
       ->check(CLI::IsMember({"svd", "quaternion", "eigen"}))
       ->capture_default_str();
 }
@@ -129,13 +136,15 @@ void add_method(CLI::App& sub, CalibOptions& o) {
 }  // namespace
 
 void register_calib_command(CLI::App& app) {
-  CLI::App* calib = app.add_subcommand("calib", "calibration: point registration, pivot, PA1 tracker data, hand-eye");
+  CLI::App* calib =
+      app.add_subcommand("calib", "calibration: point registration, pivot, PA1 tracker data, hand-eye");
   calib->require_subcommand(1);
   auto o = std::make_shared<CalibOptions>();
 
   CLI::App* pa1 = calib->add_subcommand(
       "pa1",
-      "PA1 distortion and pivot calibration: reads DIR/NAME-{calbody,calreadings,empivot,optpivot}.txt, writes\n"
+      "PA1 distortion and pivot calibration: reads DIR/NAME-{calbody,calreadings,empivot,optpivot}.txt, "
+      "writes\n"
       "NAME-output1.txt (N_C, N_frames, NAME; EM post; optical post in EM coordinates; C_expected), and\n"
       "compares with DIR/NAME-output1.txt when it exists (RMS of C, |post - post_ref|/sqrt(3))");
   pa1->add_option("--data", o->data, "directory holding the PA1 files")->required();
@@ -170,7 +179,9 @@ void register_calib_command(CLI::App& app) {
       "A_k = E_k^-1 E_(k+1) (robot), B_k = S_k S_(k+1)^-1 (camera). Prints X as 4 rows, then residuals");
   handeye->add_option("--robot", o->robot, "robot end-effector poses E_i")->required();
   handeye->add_option("--camera", o->camera, "camera (target) poses S_i")->required();
-  handeye->add_option("--configs", o->configs, "use only these configurations, one-based, in this order (e.g. 6,8,5,1,10)")
+  handeye
+      ->add_option("--configs", o->configs,
+                   "use only these configurations, one-based, in this order (e.g. 6,8,5,1,10)")
       ->delimiter(',');
   handeye->callback([o] { run_handeye(*o); });
 }

@@ -8,9 +8,9 @@
 namespace helix::calibration {
 
 struct ErrorContext {
-  std::string file;               // empty: "<input>"
-  int line = 0;                   // 1-based; 0 when unknown
-  std::string field = "points";   // what the numbers are, e.g. "frame 3 D"
+  std::string file;              // empty: "<input>"
+  int line = 0;                  // 1-based; 0 when unknown
+  std::string field = "points";  // what the numbers are, e.g. "frame 3 D"
 
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(file, line, field, problem); }
 };

@@ -26,7 +26,8 @@ struct HandEyeResult {
 // Throws InputError when A and B differ in count, a pose is not rigid, or fewer than two motions
 // have non-parallel rotation axes (then X is not unique: a rotation about, and a translation
 // along, the common axis are free).
-HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>& B, const ErrorContext& where = {});
+HandEyeResult solve_hand_eye(const std::vector<Mat4>& A, const std::vector<Mat4>& B,
+                             const ErrorContext& where = {});
 
 // A_k = E_k^-1 E_(k+1) for consecutive robot poses E (base -> end effector).
 std::vector<Mat4> robot_motions(const std::vector<Mat4>& E);

@@ -49,10 +49,10 @@ Pa1Result run_pa1(const Pa1Inputs& inputs, const std::string& output_name,
 
 // The seed's metrics against a reference output1.
 struct Pa1Comparison {
-  double rms_c;            // sqrt(mean over frames and points of |C - C_ref|^2), mm
-  double max_c;            // largest |C - C_ref|, mm
-  double em_post_rms;      // |em_post - em_post_ref| / sqrt(3), mm
-  double optical_post_rms; // |optical_post - optical_post_ref| / sqrt(3), mm
+  double rms_c;             // sqrt(mean over frames and points of |C - C_ref|^2), mm
+  double max_c;             // largest |C - C_ref|, mm
+  double em_post_rms;       // |em_post - em_post_ref| / sqrt(3), mm
+  double optical_post_rms;  // |optical_post - optical_post_ref| / sqrt(3), mm
 };
 
 // Throws InputError(reference_path) when the frame or point counts differ.

@@ -26,7 +26,7 @@ struct CalBody {
 
 struct CalReadings {
   std::string name;
-  std::vector<Points> D, A, C;  // per frame
+  std::vector<Points> D, A, C;   // per frame
   std::vector<int> frame_lines;  // line of each frame's first point (for messages)
 };
 
