@@ -123,6 +123,17 @@ TEST_F(CalibCli, NonNumberInPivotFileLeavesNoFile) {
   EXPECT_EQ(files_in(dir_ / "out"), 0u);
 }
 
+TEST_F(CalibCli, Pa1RefusesToOverwriteTheReference) {
+  copy_set("pa1-debug-a");
+  const fs::path ref = dir_ / "data" / "pa1-debug-a-output1.txt";
+  std::ofstream(ref) << "reference";
+  const CliRun r = run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-a --out '" +
+                       ref.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("refusing to overwrite it"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(ref), "reference");
+}
+
 TEST_F(CalibCli, HandEyePrintsXThenResiduals) {
   const CliRun r = run("calib handeye --robot '" + kHandEye + "/robot_poses.txt' --camera '" + kHandEye +
                        "/camera_poses.txt'");

@@ -57,6 +57,9 @@ void run_pa1(const CalibOptions& o) {
   const Pa1Inputs inputs = read_pa1_inputs(o.data, o.name);
   const Pa1Result r = calibration::run_pa1(inputs, fs::path(out_path).filename().string(), method);
   const bool has_reference = fs::exists(reference_path);
+  if (has_reference && fs::exists(out_path) && fs::equivalent(out_path, reference_path)) {
+    throw InputError(out_path, 0, "--out", "is the reference output1 in --data; refusing to overwrite it");
+  }
   Output1 reference;
   if (has_reference) reference = read_output1(reference_path);
   write_output1(out_path, r.output);
