@@ -5,6 +5,8 @@ if(HELIX_BUILD_DAEMON)
     # helixd, helixctl and helix-sim-driver run as processes from HELIX_BIN_DIR.
     helix_add_test(dds_daemon_test SOURCES dds_daemon_test.cpp LIBS helix::dds helix::config)
     add_dependencies(dds_daemon_test helixd helixctl helix-sim-driver)
+    helix_add_test(dds_daemon_alloc_test SOURCES dds_daemon_alloc_test.cpp
+      LIBS helix::dds helix::runtime)
   endif()
 endif()
 
