@@ -11,3 +11,12 @@ add_dependencies(test_plot_command helix)
 helix_add_test(test_ik_command
   SOURCES test_ik_command.cpp)
 add_dependencies(test_ik_command helix)
+# Smoke test: the IK benchmark (tools/bench) runs on a small count and prints its table; no
+# timing is asserted. Here rather than in tools/bench because CTest only collects directories
+# processed after enable_testing().
+if(TARGET bench_ik)
+  add_test(NAME bench_ik_smoke COMMAND bench_ik --count 100)
+  set_tests_properties(bench_ik_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| helix best \\| [0-9.]+ \\|.*\\| KDL ChainIkSolverPos_LMA \\|"
+    TIMEOUT 300)
+endif()

@@ -22,11 +22,3 @@ add_executable(bench_qp_step bench_qp_step.cpp)
 target_link_libraries(bench_qp_step PRIVATE helix::planners helix::config benchmark::benchmark)
 target_compile_definitions(bench_qp_step PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
 
-# Smoke test: the IK benchmark runs on a small count and prints its table (no timing asserted).
-if(HELIX_BUILD_TESTS)
-  enable_testing()
-  add_test(NAME bench_ik_smoke COMMAND bench_ik --count 100)
-  set_tests_properties(bench_ik_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| helix best \\| [0-9.]+ \\|.*\\| KDL ChainIkSolverPos_LMA \\|"
-    TIMEOUT 300)
-endif()
