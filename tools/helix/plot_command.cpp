@@ -1,10 +1,12 @@
 // `helix plot robot|ellipsoid|reach|compare`: pictures of the kinematics and of the chapter 3
 // controllers. Every number is computed here, by the C++ core, and written to a small JSON file;
 // tools/plot/helix_plot.py (matplotlib) only draws it, into PREFIX.png and PREFIX.svg.
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -256,7 +258,7 @@ struct SceneOptions {
   std::string reach_case;  // forward, side, backward: the seed's goal (and wall with --seed-wall)
   bool seed_wall = false;
   std::vector<double> goal;
-  std::vector<std::vector<double>> walls;  // each: nx ny nz d, the plane n . p = d, allowed n . p >= d
+  std::vector<std::vector<double>> walls;  // each: nx ny nz px py pz, as `helix reach --wall`
 };
 
 void add_scene_options(CLI::App& sub, SceneOptions& s) {
@@ -264,8 +266,9 @@ void add_scene_options(CLI::App& sub, SceneOptions& s) {
       ->check(CLI::IsMember({"forward", "side", "backward"}));
   sub.add_flag("--seed-wall", s.seed_wall, "draw the seed's virtual wall of --case");
   sub.add_option("--goal", s.goal, "goal point x y z (m)")->expected(3);
-  sub.add_option("--wall", s.walls, "virtual wall nx ny nz d: the plane n . p = d, allowed side n . p >= d (repeatable)")
-      ->expected(4);
+  sub.add_option("--wall", s.walls,
+                 "virtual wall nx ny nz px py pz: allowed side n . (p - p_wall) >= 0 (repeatable, as helix reach)")
+      ->expected(6);
 }
 
 struct Scene {
@@ -284,10 +287,10 @@ Scene make_scene(const SceneOptions& s) {
   }
   if (!s.goal.empty()) scene.goal = Vec3(s.goal[0], s.goal[1], s.goal[2]);
   for (const auto& w : s.walls) {
-    if (w.size() != 4) throw InputError("<command line>", 0, "--wall", "expected nx ny nz d");
+    if (w.size() != 6) throw InputError("<command line>", 0, "--wall", "expected nx ny nz px py pz");
     const Vec3 n(w[0], w[1], w[2]);
     if (!(n.norm() > 1e-12)) throw InputError("<command line>", 0, "--wall", "normal must not be zero");
-    scene.walls.push_back({n.normalized(), w[3] / n.norm()});
+    scene.walls.push_back({n.normalized(), n.normalized().dot(Vec3(w[3], w[4], w[5]))});
   }
   return scene;
 }
@@ -366,39 +369,62 @@ struct CompareOptions {
   std::vector<std::string> traces;  // controller=FILE.csv, instead of running the controllers
 };
 
-// Runs `helix reach` for one controller, writing its trace.
-void run_reach_binary(const std::string& helix_binary, const CompareOptions& o, const std::string& controller,
-                      const std::string& trace_file) {
-  std::vector<std::string> args = {helix_binary, "reach", "--config", o.render.model.config,
-                                   "--case", o.reach_case, "--controller", controller, "--trace", trace_file};
+// Runs `helix reach` for one controller (seed Table 3.3): ik = position only, angle = + keep the
+// tool axis, wall / angle_wall = the same with the case's wall. Writes its trace.
+void run_reach_binary(const std::string& helix_binary, const CompareOptions& o, const ReachCase& c,
+                      const std::string& controller, const std::string& trace_file) {
+  std::vector<std::string> args = {helix_binary, "reach", "--config", o.render.model.config, "--goal",
+                                   format_number(c.p_goal.x()), format_number(c.p_goal.y()),
+                                   format_number(c.p_goal.z()), "--trace", trace_file};
+  if (controller == "angle" || controller == "angle_wall") args.emplace_back("--keep-axis");
+  if (controller == "wall" || controller == "angle_wall") {
+    const Vec3 p_wall = c.wall.normal * c.wall.offset;
+    args.emplace_back("--wall");
+    for (double x : {c.wall.normal.x(), c.wall.normal.y(), c.wall.normal.z(), p_wall.x(), p_wall.y(), p_wall.z()}) {
+      args.push_back(format_number(x));
+    }
+  }
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  posix_spawn_file_actions_t quiet;  // the per-iteration report goes to the trace, not the terminal
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  if (posix_spawn(&pid, helix_binary.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot run " + helix_binary);
-  }
+  const int spawned = posix_spawn(&pid, helix_binary.c_str(), &quiet, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&quiet);
+  if (spawned != 0) throw std::runtime_error("cannot run " + helix_binary);
   int status = 0;
   waitpid(pid, &status, 0);
   // A controller that stops short (iteration cap, stuck at a limit) still leaves its trace,
   // which is what the comparison shows; only a missing trace is an error.
   if (!std::filesystem::exists(trace_file)) {
-    throw std::runtime_error("helix reach --controller " + controller + " wrote no trace (exit " +
+    throw std::runtime_error("helix reach (" + controller + ") wrote no trace (exit " +
                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
 }
 
-std::string series_json(const std::string& controller, const Trace& t) {
-  std::string it = "[", d = "[", a = "[", w = "[";
+// The trace's axis_change is the chord |R z - R_init z|; the plot shows the angle between the
+// tool axis and the start axis, which a reader can picture (2 asin(chord / 2) for unit axes).
+double axis_angle_deg(const Vec3& axis, const Vec3& axis_start) {
+  const double c = std::clamp(axis.normalized().dot(axis_start.normalized()), -1.0, 1.0);
+  return std::acos(c) * 180.0 / std::numbers::pi;
+}
+
+// Distance to the case's wall from each row's tip, for every controller: ik and angle do not
+// know the wall (their traces have no wall column), and the comparison shows them crossing it.
+std::string series_json(const std::string& controller, const Trace& t, const Wall& wall) {
+  std::string it = "[", d = "[", a = "[", deg = "[", w = "[";
   for (size_t k = 0; k < t.rows.size(); ++k) {
     const char* sep = k ? ", " : "";
     it += sep + std::to_string(t.rows[k].iteration);
     d += sep + num(t.rows[k].distance_to_goal);
     a += sep + num(t.rows[k].axis_change);
-    w += sep + (t.rows[k].wall_distance.empty() ? std::string("null") : num(t.rows[k].wall_distance.front()));
+    deg += sep + num(axis_angle_deg(t.rows[k].axis, t.rows.front().axis));
+    w += sep + num(wall.normal.dot(t.rows[k].tip) - wall.offset);
   }
   return "{\"controller\": " + str(controller) + ", \"iteration\": " + it + "], \"distance_to_goal\": " + d +
-         "], \"axis_change\": " + a + "], \"wall_distance\": " + w + "]}";
+         "], \"axis_change\": " + a + "], \"axis_angle_deg\": " + deg + "], \"wall_distance\": " + w + "]}";
 }
 
 void run_compare(const CompareOptions& o) {
@@ -415,13 +441,13 @@ void run_compare(const CompareOptions& o) {
     for (const char* controller : {"ik", "angle", "wall", "angle_wall"}) {
       const std::string file = o.render.out + "." + controller + ".csv";
       std::filesystem::remove(file);
-      run_reach_binary(helix_binary, o, controller, file);
+      run_reach_binary(helix_binary, o, c, controller, file);
       runs.emplace_back(controller, file);
     }
   }
   std::string series;
   for (size_t i = 0; i < runs.size(); ++i) {
-    series += (i ? ",\n  " : "\n  ") + series_json(runs[i].first, read_trace_csv(runs[i].second));
+    series += (i ? ",\n  " : "\n  ") + series_json(runs[i].first, read_trace_csv(runs[i].second), c.wall);
   }
   const std::string title = !o.render.title.empty() ? o.render.title : "Comparison of the four controllers: " + c.title;
   Scene scene;

@@ -307,29 +307,31 @@ def plot_reach(d, prefix):
 
 def plot_compare(d, prefix):
     fig, axes = plt.subplots(3, 1, figsize=(10, 9.5), sharex=True)
-    styles = {"ik": ("tab:blue", "o"), "angle": ("tab:orange", "s"), "wall": ("tab:green", "^"),
-              "angle_wall": ("tab:red", "D")}
+    styles = {"ik": ("tab:blue", "o", "-"), "angle": ("tab:orange", "s", "--"), "wall": ("tab:green", "^", "-"),
+              "angle_wall": ("tab:red", "D", ":")}
     for s in d["series"]:
-        colour, marker = styles.get(s["controller"], ("black", "x"))
+        colour, marker, line = styles.get(s["controller"], ("black", "x", "-"))
         it = s["iteration"]
-        kw = dict(color=colour, marker=marker, markersize=5, linewidth=1.6,
+        kw = dict(color=colour, marker=marker, markersize=6, linewidth=1.8, linestyle=line,
                   label=f"{s['controller']} ({it[-1]} iterations)")
         axes[0].plot(it, [None if x is None else x * 1000 for x in s["distance_to_goal"]], **kw)
-        axes[1].plot(it, [None if x is None else math.degrees(x) for x in s["axis_change"]], **kw)
+        axes[1].plot(it, s["axis_angle_deg"], **kw)
         axes[2].plot(it, [None if x is None else x * 1000 for x in s["wall_distance"]], **kw)
     axes[0].set_yscale("log")
     axes[0].axhline(3.0, color="gray", linestyle=":", linewidth=1.2)
     axes[0].text(0.99, 3.0, "3 mm tolerance", transform=axes[0].get_yaxis_transform(), ha="right",
                  va="bottom", color="gray")
     axes[0].set_ylabel("distance to goal (mm, log)")
-    axes[1].set_ylabel("tool-axis change (deg)")
+    axes[1].set_ylabel("tool-axis change (deg)\nangle from the start axis")
     axes[2].set_ylabel("distance to the wall (mm)")
     axes[2].axhline(0.0, color="darkorange", linewidth=1.5)
     axes[2].text(0.99, 0.0, "wall", transform=axes[2].get_yaxis_transform(), ha="right", va="bottom",
                  color="darkorange")
     axes[2].set_xlabel("iteration (0 = start)")
+    from matplotlib.ticker import MaxNLocator
     for ax in axes:
         ax.grid(True, alpha=0.3)
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     axes[0].legend(loc="upper right")
     w = d["walls"][0] if d["walls"] else None
     g = d["goal"]
