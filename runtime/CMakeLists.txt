@@ -18,7 +18,13 @@ add_library(helix_runtime STATIC
   clock/steady_clock.cpp
   loop/fixed_rate_loop.cpp
   controller/limit_enforcer.cpp
-  backend/simulated_arm.cpp)
+  controller/controller.cpp
+  controller/controller_6.cpp
+  controller/controller_7.cpp
+  backend/simulated_arm.cpp
+  daemon/daemon.cpp
+  script/script.cpp
+  script/csv_log.cpp)
 add_library(helix::runtime ALIAS helix_runtime)
 target_include_directories(helix_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_runtime PUBLIC helix::config)
+target_link_libraries(helix_runtime PUBLIC helix::config helix::planners)

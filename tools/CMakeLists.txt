@@ -16,6 +16,15 @@ target_compile_definitions(helix PRIVATE
   HELIX_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot/helix_plot.py"
   HELIX_PLOT_PYTHON="${HELIX_PLOT_PYTHON}")
 
+# helixd, the control daemon; without DDS it still runs --sim-time scripts.
+add_executable(helixd helixd/main.cpp)
+target_link_libraries(helixd PRIVATE helix::runtime CLI11::CLI11)
+target_compile_definitions(helixd PRIVATE HELIX_DEFAULT_DAEMON_CONFIG="${PROJECT_SOURCE_DIR}/config/helixd.yaml")
+if(TARGET helix_dds)
+  target_link_libraries(helixd PRIVATE helix::dds)
+  target_compile_definitions(helixd PRIVATE HELIX_HAVE_DDS=1)
+endif()
+
 # helixd's DDS clients: helixctl and the simulated external arm driver.
 if(HELIX_BUILD_DAEMON)
   add_executable(helixctl helixctl/main.cpp)

@@ -1,0 +1,142 @@
+// The controller: one update() per loop tick. It reads the arm, takes requests, generates the
+// motion of the active request, sends it through the limit enforcer (the only way to the
+// backend) and publishes state, command, replies and status.
+//
+// States: idle (at rest, no request), moving (move_joints / move_pose / move_point active),
+// holding (after stop or hold), fault (backend error, stale state, N consecutive overruns or
+// a non-finite value anywhere: the arm is braked to rest and held, and the reason kept until
+// recover).
+//
+// Lifecycle: the constructor is set-up (builds the model, the solvers and their workspaces;
+// may throw InputError); update() is real-time safe: fixed-size Eigen, no allocation, no lock,
+// no I/O, at most one IK or QP iteration per tick.
+#pragma once
+
+#include <optional>
+
+#include "backend/arm_backend.hpp"
+#include "config/daemon_config.hpp"
+#include "controller/controller_io.hpp"
+#include "controller/joint_motion.hpp"
+#include "controller/limit_enforcer.hpp"
+#include "controller/motion_types.hpp"
+#include "controller/request_validation.hpp"
+#include "helix/kinematics/arm_model.hpp"
+#include "helix/planners/ik_dls.hpp"
+#include "helix/planners/ik_newton.hpp"
+#include "helix/planners/ik_redundancy.hpp"
+#include "helix/planners/ik_transpose.hpp"
+#if __has_include("helix/planners/ik_best.hpp")
+#include "helix/planners/ik_best.hpp"
+#define HELIX_HAVE_IK_BEST 1
+#endif
+#include "loop/fixed_rate_loop.hpp"
+#include "controller/point_motion.hpp"
+
+namespace helix::runtime {
+
+// Compute-time categories of the loop statistics (LoopCounters::compute_by_category).
+enum TickCategory : int {
+  kCategoryIdle = 0,  // idle or holding at rest
+  kCategoryMoveJoints = 1,
+  kCategoryMovePose = 2,
+  kCategoryMovePoint = 3,
+  kCategoryStop = 4,
+  kCategoryHold = 5,
+  kCategoryRecover = 6,
+  kCategoryFault = 7,
+};
+const char* category_name(int category);
+
+// What one tick did, for the log and the tests.
+struct ControllerTick {
+  ControllerState state = ControllerState::kIdle;
+  uint32_t active_request_id = 0;
+  RequestKind active_kind = RequestKind::kHold;
+  EnforcerReport enforcer;
+};
+
+template <int N>
+class Controller {
+ public:
+  Controller(const config::DaemonConfig& config, ArmBackend& backend, ControllerIo& io);
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  // One tick; real-time safe. Returns the compute-time category.
+  int update(const TickContext& context);
+
+  ControllerState state() const { return state_; }
+  const Reason& fault_reason() const { return fault_reason_; }
+  uint32_t active_request_id() const { return active_ ? active_->request.id : 0; }
+  const JointVector<N>& measured_q() const { return q_meas_; }
+  const JointVector<N>& commanded_q() const { return enforcer_.last_q(); }
+  const JointVector<N>& commanded_dq() const { return enforcer_.last_dq(); }
+  const ArmModel<N>& model() const { return model_; }
+  const JointLimits<N>& limits() const { return enforcer_.limits(); }
+  const ControllerTick& last_tick() const { return tick_; }
+  bool initialised() const { return initialised_; }
+
+ private:
+  enum class Phase : uint8_t { kJoints, kPoseSolving, kPoint, kBraking, kSettling };
+  struct Active {
+    MotionRequest request;
+    Phase phase = Phase::kJoints;
+    JointVector<N> q_goal;    // joints to reach (move_joints, move_pose once solved)
+    double settle_s = 0.0;    // time spent settling
+  };
+
+  void read_arm(const TickContext& context);  // a problem goes to pending_fault_
+  void take_requests();
+  void handle_request(const MotionRequest& request);
+  void start_active(const MotionRequest& request);
+  JointVector<N> motion_step();
+  void check_completion(const TickContext& context);
+  void publish_status(const TickContext& context);
+
+  [[gnu::format(printf, 2, 3)]] void enter_fault(const char* format, ...);
+  void reply(uint32_t id, ReplyKind kind, const Reason* reason = nullptr);
+  [[gnu::format(printf, 4, 5)]] void reply_text(uint32_t id, ReplyKind kind, const char* format, ...);
+  void finish_active(ReplyKind kind, const char* reason_or_null);
+  Vec3 tip_position(const JointVector<N>& q) const;
+  double distance_to_go() const;
+  int category() const;
+
+  const config::DaemonConfig& config_;
+  ArmBackend& backend_;
+  ControllerIo& io_;
+  ArmModel<N> model_;
+  ArmModel<N> model_inside_margin_;  // the same arm with the enforcer's position band: what IK and QP see
+  LimitEnforcer<N> enforcer_;
+  JointVector<N> a_motion_;  // accelerations the generators plan with
+  double dt_;
+  int status_every_ticks_;
+  int64_t stale_limit_ticks_;
+
+  IkNewton<N> ik_newton_;
+  IkTranspose<N> ik_transpose_;
+  IkRedundancy<N> ik_redundancy_;
+  IkDls<N> ik_dls_;
+#ifdef HELIX_HAVE_IK_BEST
+  IkBest<N> ik_best_;
+#endif
+  PointMotion<N> point_motion_;
+
+  ControllerState state_ = ControllerState::kIdle;
+  Reason fault_reason_{};
+  Reason pending_fault_{};  // found while reading the arm, raised after the state is published
+  std::optional<Active> active_;
+  bool initialised_ = false;
+  int64_t stale_ticks_ = 0;
+  JointStateSample state_sample_{};
+  JointCommandSample command_sample_{};
+  ControllerStatus status_{};
+  JointVector<N> q_meas_;
+  ControllerTick tick_;
+  uint64_t status_sequence_ = 0;
+};
+
+extern template class Controller<6>;
+extern template class Controller<7>;
+
+}  // namespace helix::runtime

@@ -1,0 +1,187 @@
+// Checks a motion request before the controller accepts it. Every problem is a reason a client
+// can act on ("q_target[3] = -3.2 rad is outside joint A4's limits [-3.054, -0.087] rad (with
+// margin)"); nothing invalid ever reaches the motion generators. Real-time safe: snprintf into
+// the fixed Reason buffer, no allocation.
+#pragma once
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "controller/motion_types.hpp"
+#include "helix/kinematics/arm_model.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/kinematics/lie_group.hpp"
+
+namespace helix::runtime {
+
+// printf into a Reason, always NUL-terminated (truncated when too long).
+[[gnu::format(printf, 2, 3)]] inline void set_reason(Reason& reason, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(reason.data(), reason.size(), format, args);
+  va_end(args);
+}
+
+inline const char* to_string(RequestKind kind) {
+  switch (kind) {
+    case RequestKind::kMoveJoints: return "move_joints";
+    case RequestKind::kMovePose: return "move_pose";
+    case RequestKind::kMovePoint: return "move_point";
+    case RequestKind::kStop: return "stop";
+    case RequestKind::kHold: return "hold";
+    case RequestKind::kRecover: return "recover";
+  }
+  return "unknown";
+}
+
+inline const char* to_string(ControllerState state) {
+  switch (state) {
+    case ControllerState::kIdle: return "idle";
+    case ControllerState::kMoving: return "moving";
+    case ControllerState::kHolding: return "holding";
+    case ControllerState::kFault: return "fault";
+  }
+  return "unknown";
+}
+
+inline const char* to_string(ReplyKind kind) {
+  switch (kind) {
+    case ReplyKind::kAccepted: return "accepted";
+    case ReplyKind::kRejected: return "rejected";
+    case ReplyKind::kCompleted: return "completed";
+    case ReplyKind::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+inline const char* to_string(IkMethod method) {
+  switch (method) {
+    case IkMethod::kNewton: return "newton";
+    case IkMethod::kTranspose: return "transpose";
+    case IkMethod::kRedundancy: return "redundancy";
+    case IkMethod::kDls: return "dls";
+    case IkMethod::kBest: return "best";
+  }
+  return "unknown";
+}
+
+inline bool is_known(RequestKind kind) { return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kRecover); }
+inline bool is_known(IkMethod method) { return static_cast<uint8_t>(method) <= static_cast<uint8_t>(IkMethod::kBest); }
+
+// Distance of a point to wall w's plane, positive on the allowed side (unit normal assumed).
+inline double wall_distance(const Wall& w, const Vec3& p) {
+  const Vec3 n(w.normal[0], w.normal[1], w.normal[2]);
+  const Vec3 p0(w.point[0], w.point[1], w.point[2]);
+  return n.normalized().dot(p - p0);
+}
+
+inline constexpr double kWallTolerance_m = 1e-9;
+
+// Checks the fields of `request` that its kind uses. q_min/q_max are the enforcer's limits
+// (margin applied); tip_position is where the tool tip is now (for the wall check).
+template <int N>
+bool validate_request(const MotionRequest& request, const JointVector<N>& q_min, const JointVector<N>& q_max,
+                      const Vec3& tip_position, Reason& reason) {
+  if (request.id == 0) {
+    set_reason(reason, "request id 0 is reserved (means \"no request\")");
+    return false;
+  }
+  if (!is_known(request.kind)) {
+    set_reason(reason, "unknown request kind %u", static_cast<unsigned>(request.kind));
+    return false;
+  }
+  const bool moves = request.kind == RequestKind::kMoveJoints || request.kind == RequestKind::kMovePose ||
+                     request.kind == RequestKind::kMovePoint;
+  if (moves && !(std::isfinite(request.speed_scale) && request.speed_scale > 0.0 && request.speed_scale <= 1.0)) {
+    set_reason(reason, "speed_scale %g is outside (0, 1]", request.speed_scale);
+    return false;
+  }
+  switch (request.kind) {
+    case RequestKind::kMoveJoints: {
+      if (request.joint_count != N) {
+        set_reason(reason, "wrong joint count: q_target has %u values, the arm has %d joints",
+                   static_cast<unsigned>(request.joint_count), N);
+        return false;
+      }
+      for (int i = 0; i < N; ++i) {
+        const double q = request.q_target[static_cast<size_t>(i)];
+        if (!std::isfinite(q)) {
+          set_reason(reason, "q_target[%d] is not a finite number", i);
+          return false;
+        }
+        if (q < q_min(i) || q > q_max(i)) {
+          set_reason(reason, "q_target[%d] = %.6g rad is outside joint %d's limits [%.6g, %.6g] rad (with margin)",
+                     i, q, i + 1, q_min(i), q_max(i));
+          return false;
+        }
+      }
+      return true;
+    }
+    case RequestKind::kMovePose: {
+      if (!is_known(request.ik_method)) {
+        set_reason(reason, "unknown IK method %u (known: newton, transpose, redundancy, dls, best)",
+                   static_cast<unsigned>(request.ik_method));
+        return false;
+      }
+      Mat4 T;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) {
+          const double v = request.T_target[static_cast<size_t>(4 * r + c)];
+          if (!std::isfinite(v)) {
+            set_reason(reason, "T_target[%d][%d] is not a finite number", r, c);
+            return false;
+          }
+          T(r, c) = v;
+        }
+      }
+      if (!is_rigid_transform(T, 1e-6)) {
+        set_reason(reason, "T_target is not a rigid transform (R must be orthonormal with det +1, last row 0 0 0 1)");
+        return false;
+      }
+      return true;
+    }
+    case RequestKind::kMovePoint: {
+      for (int k = 0; k < 3; ++k) {
+        if (!std::isfinite(request.p_goal[static_cast<size_t>(k)])) {
+          set_reason(reason, "p_goal[%d] is not a finite number", k);
+          return false;
+        }
+      }
+      if (request.wall_count > kMaxWalls) {
+        set_reason(reason, "%u walls: at most %d", static_cast<unsigned>(request.wall_count), kMaxWalls);
+        return false;
+      }
+      for (int w = 0; w < request.wall_count; ++w) {
+        const Wall& wall = request.walls[static_cast<size_t>(w)];
+        double norm2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+          const double n = wall.normal[static_cast<size_t>(k)];
+          const double p = wall.point[static_cast<size_t>(k)];
+          if (!std::isfinite(n) || !std::isfinite(p)) {
+            set_reason(reason, "wall %d has a non-finite normal or point", w);
+            return false;
+          }
+          norm2 += n * n;
+        }
+        if (!(norm2 > 1e-12)) {
+          set_reason(reason, "wall %d has a zero normal", w);
+          return false;
+        }
+        const double d = wall_distance(wall, tip_position);
+        if (d < -kWallTolerance_m) {
+          set_reason(reason, "the start violates wall %d: the tool tip is %.6g m on the wrong side", w, -d);
+          return false;
+        }
+      }
+      return true;
+    }
+    case RequestKind::kStop:
+    case RequestKind::kHold:
+    case RequestKind::kRecover:
+      return true;
+  }
+  return false;
+}
+
+}  // namespace helix::runtime

@@ -1,0 +1,280 @@
+// Deterministic loop tests of the controller on the simulated clock: state transitions,
+// completion and failure replies, limits at every tick, faults and recover, bad requests.
+#include "controller/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "runtime_test_support.hpp"
+
+namespace helix::runtime {
+namespace {
+
+using namespace helix::runtime::testing;
+
+struct Session {
+  explicit Session(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
+      : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
+    options.max_ticks = ticks;
+    options.observer = &recorder;
+    options.counters_out = &counters;
+  }
+  int run() { return run_daemon(config, clock, io, arm, stop, options); }
+  const TickRecord& at(size_t tick) const { return recorder.records.at(tick); }
+
+  config::DaemonConfig config;
+  ScriptIo io;
+  FaultyArm arm;
+  Recorder recorder;
+  SimulatedClock clock;
+  StopFlag stop;
+  DaemonOptions options;
+  LoopCounters counters;
+};
+
+const std::vector<double> kStart = deg({0, 0, 0, -90, 0, 90, 0});
+const std::vector<double> kTargetA = deg({30, -20, 15, -120, 20, 110, 45});
+const std::vector<double> kTargetB = deg({-60, 40, -30, -60, -45, 60, -90});
+
+TEST(Controller, MoveJointsIdleMovingIdle) {
+  Session s(shipped_config(), {{10, move_joints(1, kTargetA, 0.5)}}, 3000);
+  EXPECT_EQ(s.run(), 0);
+  EXPECT_EQ(s.at(5).state, ControllerState::kIdle);
+  EXPECT_EQ(s.at(10).state, ControllerState::kMoving);
+  EXPECT_EQ(s.at(10).active_request_id, 1u);
+  EXPECT_EQ(reply_kinds(s.io, 1), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kCompleted}));
+  const uint64_t done = s.io.final_reply(1)->tick;
+  EXPECT_EQ(s.at(done).state, ControllerState::kIdle);
+  EXPECT_EQ(s.at(done).active_request_id, 0u);
+  // Commanded exactly at the target, measured within the completion tolerance.
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(s.at(done).q_cmd[static_cast<size_t>(i)], kTargetA[static_cast<size_t>(i)]);
+    EXPECT_NEAR(s.at(done).q[static_cast<size_t>(i)], kTargetA[static_cast<size_t>(i)], s.config.completion_tolerance_rad);
+  }
+  // Speed scale 0.5: joint 5/6 moved 20 deg at <= 90 deg/s, so it took at least 0.22 s.
+  EXPECT_GT(done - 10, 220u);
+}
+
+// Commanded values at every tick: inside limits minus margin, velocity (and acceleration) limits.
+void expect_limits_held(const Session& s) {
+  const ArmModel<7> model = make_arm_model<7>(s.config.robot, s.config.tool);
+  const JointLimits<7> l = JointLimits<7>::from_model(model, s.config.position_margin_rad, s.config.velocity_fraction,
+                                                      s.config.use_acceleration_limits, s.config.acceleration_fraction);
+  const double dt = 1.0 / s.config.rate_hz;
+  std::array<double, kMaxJoints> prev = {}, prev_v = {};
+  for (size_t i = 0; i < 7; ++i) prev[i] = kStart[i];
+  for (const TickRecord& r : s.recorder.records) {
+    for (size_t i = 0; i < 7; ++i) {
+      const int j = static_cast<int>(i);
+      ASSERT_GE(r.q_cmd[i], l.q_min_rad(j)) << "tick " << r.tick << " joint " << i;
+      ASSERT_LE(r.q_cmd[i], l.q_max_rad(j)) << "tick " << r.tick << " joint " << i;
+      const double v = (r.q_cmd[i] - prev[i]) / dt;
+      ASSERT_LE(std::abs(v), l.v_max_rad_s(j) * (1 + 1e-9)) << "tick " << r.tick << " joint " << i;
+      if (l.a_max_rad_s2) {
+        ASSERT_LE(std::abs(v - prev_v[i]) / dt, (*l.a_max_rad_s2)(j) * (1 + 1e-6) + 1e-6)
+            << "tick " << r.tick << " joint " << i;
+      }
+      prev[i] = r.q_cmd[i];
+      prev_v[i] = v;
+    }
+  }
+}
+
+std::vector<ScriptEntry> busy_script() {
+  // Full-speed moves, a preemption mid-move, a stop mid-move, targets at the margin.
+  std::vector<double> edge = deg({166, 101, -166, -4, 166, 215, -166});
+  for (double& v : edge) v += (v > 0 ? -1.0 : 1.0) * 1.0 * kDeg;  // exactly at the limit minus 1 deg margin
+  edge[3] = -4.0 * kDeg - 1.0 * kDeg;
+  edge[5] = 215.0 * kDeg - 1.0 * kDeg;
+  return {{0, move_joints(1, kTargetA, 1.0)},
+          {400, move_joints(2, kTargetB, 1.0)},   // preempts 1 mid-motion
+          {900, simple(3, RequestKind::kStop)},   // stops 2 mid-motion
+          {1500, move_joints(4, edge, 1.0)},
+          {5000, move_joints(5, kStart, 1.0)}};
+}
+
+TEST(Controller, CommandsNeverExceedPositionOrVelocityLimits) {
+  Session s(shipped_config(), busy_script(), 8000);
+  s.run();
+  expect_limits_held(s);
+  EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kFailed);
+  EXPECT_NE(last_reason(s.io, 1).find("preempted by request 2"), std::string::npos);
+  EXPECT_NE(last_reason(s.io, 2).find("stopped by request 3"), std::string::npos);
+  EXPECT_EQ(reply_kinds(s.io, 3).back(), ReplyKind::kCompleted);
+  EXPECT_EQ(reply_kinds(s.io, 4).back(), ReplyKind::kCompleted);
+  EXPECT_EQ(reply_kinds(s.io, 5).back(), ReplyKind::kCompleted);
+}
+
+TEST(Controller, CommandsNeverExceedAccelerationLimitsWhenConfigured) {
+  Session s(fci_config(), busy_script(), 8000);
+  s.run();
+  expect_limits_held(s);
+  EXPECT_EQ(reply_kinds(s.io, 5).back(), ReplyKind::kCompleted);
+}
+
+TEST(Controller, StopDeceleratesThenHolds) {
+  Session s(shipped_config(), {{0, move_joints(1, kTargetB, 1.0)}, {300, simple(2, RequestKind::kStop)}}, 2000);
+  s.run();
+  EXPECT_EQ(s.at(299).state, ControllerState::kMoving);
+  EXPECT_EQ(s.at(300).state, ControllerState::kHolding);
+  EXPECT_EQ(reply_kinds(s.io, 2), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kCompleted}));
+  const uint64_t at_rest = s.io.final_reply(2)->tick;
+  EXPECT_GT(at_rest, 310u);  // decelerated over many ticks, not in one
+  EXPECT_EQ(s.at(1999).state, ControllerState::kHolding);
+  for (size_t i = 0; i < 7; ++i) EXPECT_EQ(s.at(1999).q_cmd[i], s.at(at_rest).q_cmd[i]);
+}
+
+TEST(Controller, HoldFromIdleAndMoveFromHolding) {
+  Session s(shipped_config(), {{5, simple(1, RequestKind::kHold)}, {50, move_joints(2, kTargetA, 1.0)}}, 2000);
+  s.run();
+  EXPECT_EQ(reply_kinds(s.io, 1), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kCompleted}));
+  EXPECT_EQ(s.at(10).state, ControllerState::kHolding);
+  EXPECT_EQ(s.at(50).state, ControllerState::kMoving);
+  EXPECT_EQ(reply_kinds(s.io, 2).back(), ReplyKind::kCompleted);
+  EXPECT_EQ(s.at(1999).state, ControllerState::kIdle);
+}
+
+TEST(Controller, HoldWhileMovingHolds) {
+  Session s(shipped_config(), {{0, move_joints(1, kTargetA, 1.0)}, {100, simple(2, RequestKind::kHold)}}, 1000);
+  s.run();
+  EXPECT_EQ(s.at(100).state, ControllerState::kHolding);
+  EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kFailed);
+  EXPECT_EQ(s.at(999).state, ControllerState::kHolding);
+}
+
+struct FaultCase {
+  FaultyArm::Fault fault;
+  const char* reason;
+};
+
+TEST(Controller, BackendFaultsHoldTheArmUntilRecover) {
+  for (const FaultCase& f : {FaultCase{FaultyArm::Fault::kReadError, "backend error: reading"},
+                             FaultCase{FaultyArm::Fault::kWriteError, "backend error: the arm refused"},
+                             FaultCase{FaultyArm::Fault::kNanReading, "non-finite measured q[2]"},
+                             FaultCase{FaultyArm::Fault::kNoData, "no joint state from the arm for 51.0 ms"}}) {
+    Session s(shipped_config(),
+              {{0, move_joints(1, kTargetA, 1.0)},
+               {400, move_joints(2, kTargetB, 1.0)},  // rejected: in fault
+               {1200, simple(3, RequestKind::kRecover)},
+               {1300, move_joints(4, kStart, 1.0)}},
+              4000);
+    s.arm.fault = f.fault;
+    s.arm.from_tick = 200;
+    s.arm.until_tick = 300;
+    EXPECT_EQ(s.run(), 0);
+    SCOPED_TRACE(f.reason);
+    const uint64_t fault_tick = s.io.final_reply(1)->tick;
+    EXPECT_GE(fault_tick, 200u);
+    EXPECT_EQ(s.at(fault_tick).state, ControllerState::kFault);
+    EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kFailed);
+    EXPECT_NE(last_reason(s.io, 1).find(f.reason), std::string::npos) << last_reason(s.io, 1);
+    EXPECT_EQ(reply_kinds(s.io, 2), (std::vector<ReplyKind>{ReplyKind::kRejected}));
+    EXPECT_NE(last_reason(s.io, 2).find("in fault"), std::string::npos);
+    EXPECT_NE(last_reason(s.io, 2).find("send recover first"), std::string::npos);
+    // Held: the command comes to rest and stays.
+    EXPECT_EQ(s.at(1100).state, ControllerState::kFault);
+    for (size_t i = 0; i < 7; ++i) EXPECT_EQ(s.at(1100).q_cmd[i], s.at(1199).q_cmd[i]);
+    EXPECT_EQ(reply_kinds(s.io, 3), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kCompleted}));
+    EXPECT_EQ(s.at(1250).state, ControllerState::kIdle);
+    EXPECT_EQ(reply_kinds(s.io, 4).back(), ReplyKind::kCompleted);
+  }
+}
+
+TEST(Controller, ConsecutiveOverrunsFault) {
+  Session s(shipped_config(), {{0, move_joints(1, kTargetA, 0.3)}}, 1000);
+  // The observer runs inside the tick: advancing the simulated clock there makes the tick late.
+  s.recorder.hook = [&](const TickRecord& r) {
+    if (r.tick >= 100 && r.tick < 110) s.clock.advance_ns(1'500'000);             // 10 in a row: fault
+    if (r.tick >= 20 && r.tick < 60 && r.tick % 2 == 0) s.clock.advance_ns(1'500'000);  // isolated: no fault
+  };
+  s.run();
+  EXPECT_EQ(s.counters.overruns, 30u);
+  EXPECT_EQ(s.at(99).state, ControllerState::kMoving);
+  EXPECT_EQ(s.at(109).state, ControllerState::kMoving);  // the 10th overrun is seen by the next tick
+  EXPECT_EQ(s.at(110).state, ControllerState::kFault);
+  EXPECT_NE(last_reason(s.io, 1).find("10 consecutive overruns"), std::string::npos) << last_reason(s.io, 1);
+}
+
+TEST(Controller, RecoverWhenNotInFaultIsHarmless) {
+  Session s(shipped_config(), {{3, simple(1, RequestKind::kRecover)}}, 10);
+  s.run();
+  EXPECT_EQ(reply_kinds(s.io, 1), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kCompleted}));
+  EXPECT_NE(last_reason(s.io, 1).find("not in fault"), std::string::npos);
+  EXPECT_EQ(s.at(9).state, ControllerState::kIdle);
+}
+
+TEST(Controller, BadRequestsAreRejectedWithTheirReason) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> q_nan = kTargetA;
+  q_nan[4] = nan;
+  std::vector<double> q_out = kTargetA;
+  q_out[1] = 101.5 * kDeg;  // inside the model's limit, outside the 1 deg margin
+  std::vector<ScriptEntry> script;
+  auto add = [&](MotionRequest r) { script.push_back({5, r}); };
+  add(move_joints(1, q_nan));
+  add(move_joints(2, deg({0, 0, 0, -90, 0, 90})));
+  add(move_joints(3, q_out));
+  add(move_joints(4, kTargetA, 0.0));
+  add(move_joints(5, kTargetA, 1.5));
+  add(move_joints(6, kTargetA, nan));
+  MotionRequest pose = simple(7, RequestKind::kMovePose);
+  pose.T_target = {1, 0, 0, 0.3, 0, 1, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1};
+  pose.ik_method = static_cast<IkMethod>(9);
+  add(pose);
+  pose.id = 8;
+  pose.ik_method = IkMethod::kDls;
+  pose.T_target[0] = 1.1;  // not a rotation
+  add(pose);
+  pose.id = 9;
+  pose.T_target[0] = 1.0;
+  pose.T_target[7] = std::numeric_limits<double>::infinity();
+  add(pose);
+  MotionRequest unknown = simple(10, static_cast<RequestKind>(42));
+  add(unknown);
+  add(move_joints(0, kTargetA));
+  MotionRequest point = simple(11, RequestKind::kMovePoint);
+  point.p_goal = {0.5, 0.0, nan};
+  add(point);
+  std::vector<std::pair<uint32_t, std::string>> expected = {
+      {1, "q_target[4] is not a finite number"},
+      {2, "wrong joint count: q_target has 6 values, the arm has 7 joints"},
+      {3, "q_target[1] = 1.77151 rad is outside joint 2's limits [-1.74533, 1.74533] rad (with margin)"},
+      {4, "speed_scale 0 is outside (0, 1]"},
+      {5, "speed_scale 1.5 is outside (0, 1]"},
+      {6, "speed_scale nan is outside (0, 1]"},
+      {7, "unknown IK method 9"},
+      {8, "T_target is not a rigid transform"},
+      {9, "T_target[1][3] is not a finite number"},
+      {10, "unknown request kind 42"},
+      {0, "request id 0 is reserved"},
+  };
+  Session s(shipped_config(), script, 200);
+  s.run();
+  for (const auto& [id, reason] : expected) {
+    EXPECT_EQ(reply_kinds(s.io, id), (std::vector<ReplyKind>{ReplyKind::kRejected})) << id;
+    EXPECT_NE(last_reason(s.io, id).find(reason), std::string::npos) << id << ": " << last_reason(s.io, id);
+  }
+  EXPECT_EQ(reply_kinds(s.io, 11), (std::vector<ReplyKind>{ReplyKind::kRejected}));
+  EXPECT_NE(last_reason(s.io, 11).find("p_goal[2] is not a finite number"), std::string::npos) << last_reason(s.io, 11);
+  // The loop kept its rate and the arm never moved.
+  EXPECT_EQ(s.counters.ticks, 200u);
+  EXPECT_EQ(s.counters.overruns, 0u);
+  for (const TickRecord& r : s.recorder.records) {
+    EXPECT_EQ(r.state, ControllerState::kIdle);
+    for (size_t i = 0; i < 7; ++i) ASSERT_EQ(r.q_cmd[i], kStart[i]);
+  }
+}
+
+TEST(Controller, AFloodIsTakenAFewRequestsATick) {
+  std::vector<ScriptEntry> script;
+  for (uint32_t id = 1; id <= 1000; ++id) script.push_back({0, move_joints(id, deg({0, 0, 0, -90, 0, 90}))});
+  Session s(shipped_config(), script, 400);
+  s.run();
+  // max_requests_per_tick = 4: 1000 requests need 250 ticks, each gets its reason.
+  EXPECT_EQ(s.io.replies().size(), 1000u);
+  EXPECT_EQ(s.io.replies().back().tick, 249u);
+  for (const RecordedReply& r : s.io.replies()) EXPECT_EQ(r.reply.kind, ReplyKind::kRejected);
+  EXPECT_EQ(s.counters.ticks, 400u);
+}
+
+}  // namespace
+}  // namespace helix::runtime

@@ -1,0 +1,186 @@
+// Scripted --sim-time sessions: the script loader, byte-identical CSV logs on repeat, helixd
+// itself on config/demo-script.yaml, and zero allocations per tick after warm-up.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "allocation_counter.hpp"
+#include "controller/controller.hpp"
+#include "runtime_test_support.hpp"
+#include "script/csv_log.hpp"
+
+namespace helix::runtime {
+namespace {
+
+using namespace helix::runtime::testing;
+
+const std::string kSource = HELIX_SOURCE_DIR;
+const std::string kDemo = kSource + "/config/demo-script.yaml";
+
+std::string temp_path(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "helix_script_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string read_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Script, LoadsEveryRequestKind) {
+  const std::vector<ScriptEntry> e = load_script(kDemo);
+  ASSERT_GE(e.size(), 4u);
+  EXPECT_EQ(e[0].request.kind, RequestKind::kMoveJoints);
+  EXPECT_EQ(e[0].request.joint_count, 7);
+  EXPECT_EQ(e[1].request.kind, RequestKind::kMovePose);
+  EXPECT_EQ(e[2].request.kind, RequestKind::kMovePoint);
+  EXPECT_GE(e[2].request.wall_count, 1);
+  EXPECT_EQ(e.back().request.kind, RequestKind::kStop);
+  for (size_t i = 1; i < e.size(); ++i) EXPECT_GT(e[i].tick, e[i - 1].tick);
+}
+
+TEST(Script, BadScriptsNameLineAndKey) {
+  const std::string file = temp_path("bad.yaml");
+  std::ofstream(file) << "requests:\n  - {tick: 0, kind: move_joints, q_target: [0, 1]}\n  - {tick: 5, kind: jump}\n";
+  try {
+    load_script(file);
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "requests[1].kind");
+    EXPECT_NE(std::string(e.what()).find("unknown kind 'jump'"), std::string::npos);
+  }
+  std::ofstream(file) << "requests:\n  - {tick: 0, kind: move_pose, ik_method: fastest, T_target: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}\n";
+  EXPECT_THROW(load_script(file), InputError);
+  std::ofstream(file) << "requests:\n  - {tick: 0, kind: move_point}\n";
+  EXPECT_THROW(load_script(file), InputError);
+}
+
+int run_helixd(const std::string& args) {
+  const std::string command = std::string(HELIX_BIN_DIR) + "/helixd " + args + " > " + temp_path("helixd.out") + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Helixd, DemoScriptCompletesEveryRequestWithAByteIdenticalLog) {
+  const std::string log1 = temp_path("demo1.csv");
+  const std::string log2 = temp_path("demo2.csv");
+  const std::string args = "--sim-time --script " + kDemo + " --ticks 20000 --log ";
+  ASSERT_EQ(run_helixd(args + log1), 0) << read_file(temp_path("helixd.out"));
+  const std::string out = read_file(temp_path("helixd.out"));
+  const size_t requests = load_script(kDemo).size();
+  size_t completed = 0;
+  for (size_t p = out.find(": completed at tick"); p != std::string::npos; p = out.find(": completed at tick", p + 1)) ++completed;
+  EXPECT_EQ(completed, requests) << out;
+  ASSERT_EQ(run_helixd(args + log2), 0);
+  const std::string a = read_file(log1);
+  const std::string b = read_file(log2);
+  EXPECT_EQ(a, b);
+  // Header plus one row per tick.
+  EXPECT_EQ(a.rfind("tick,time_s,state,request,q1,", 0), 0u);
+  EXPECT_EQ(static_cast<size_t>(std::count(a.begin(), a.end(), '\n')), 20001u);
+  EXPECT_NE(a.find("\n19999,19.999000,"), std::string::npos);
+}
+
+TEST(Helixd, BadConfigIsRefusedWithFileLineAndKey) {
+  const std::string file = temp_path("bad_helixd.yaml");
+  std::ofstream(file) << "rate_hz: 1000\nrobot_model: " << kSource << "/config/panda.yaml\nbackend: robot\n";
+  EXPECT_EQ(run_helixd("--config " + file + " --sim-time --script " + kDemo + " --ticks 10"), 2);
+  const std::string out = read_file(temp_path("helixd.out"));
+  EXPECT_NE(out.find(file + ":3: 'backend': expected simulated or external"), std::string::npos) << out;
+}
+
+TEST(Helixd, ScriptWithAFailedRequestExitsNonZero) {
+  const std::string file = temp_path("reject.yaml");
+  std::ofstream(file) << "requests:\n  - {tick: 0, kind: move_joints, q_target_deg: [0, 0, 0, 0, 0, 90, 0]}\n";
+  EXPECT_EQ(run_helixd("--sim-time --script " + file + " --ticks 10"), 3);
+  EXPECT_NE(read_file(temp_path("helixd.out")).find("rejected at tick 0: q_target[3]"), std::string::npos);
+}
+
+TEST(CsvLog, SameSessionSameBytesInProcess) {
+  std::string logs[2];
+  for (int run = 0; run < 2; ++run) {
+    const config::DaemonConfig config = shipped_config();
+    ScriptIo io(load_script(kDemo));
+    SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+    SimulatedClock clock;
+    StopFlag stop;
+    const std::string file = temp_path("inproc" + std::to_string(run) + ".csv");
+    {
+      CsvLog log(file, 7);
+      DaemonOptions options;
+      options.max_ticks = 6000;
+      options.observer = &log;
+      run_daemon(config, clock, io, arm, stop, options);
+    }
+    logs[run] = read_file(file);
+  }
+  EXPECT_GT(logs[0].size(), 6000u * 100u);
+  EXPECT_EQ(logs[0], logs[1]);
+}
+
+// Zero heap allocations on the loop thread once warmed up, for every request kind.
+class AllocationCount final : public TickObserver {
+ public:
+  void on_tick(const TickRecord& r) override {
+    if (r.tick == start) helix::testing::begin_counting_this_thread();
+    if (r.tick == end) allocations = helix::testing::end_counting_this_thread();
+  }
+  uint64_t start = 0, end = 0;
+  long allocations = -1;
+};
+
+TEST(Controller, NoAllocationInTheTickAfterWarmUp) {
+  const config::DaemonConfig config = shipped_config();
+  std::vector<ScriptEntry> script = load_script(kDemo);  // move_joints, move_pose, move_point, stop
+  uint32_t id = 100;
+  uint64_t t = script.back().tick + 500;
+  // Every IK method, hold, a rejection, a preemption, and a fault + recover.
+  for (IkMethod m : {IkMethod::kNewton, IkMethod::kTranspose, IkMethod::kRedundancy, IkMethod::kDls, IkMethod::kBest}) {
+    for (const ScriptEntry& e : script) {
+      if (e.request.kind == RequestKind::kMovePose) {
+        ScriptEntry p = e;
+        p.request.id = ++id;
+        p.request.ik_method = m;
+        p.tick = t;
+        script.push_back(p);
+        t += 1500;
+        break;
+      }
+    }
+  }
+  script.push_back({t, move_joints(++id, deg({10, 10, 10, -100, 10, 100, 10}))});
+  script.push_back({t + 50, move_joints(++id, deg({0, 0, 0, -90, 0, 90, 0}))});
+  script.push_back({t + 100, simple(++id, RequestKind::kHold)});
+  script.push_back({t + 150, move_joints(++id, deg({0, 0, 0, 0, 0, 90, 0}))});
+  script.push_back({t + 200, simple(++id, RequestKind::kRecover)});
+  const uint64_t ticks = t + 1000;
+  ScriptIo io(script, 4096);
+  FaultyArm arm(config);
+  arm.fault = FaultyArm::Fault::kReadError;
+  arm.from_tick = t + 180;
+  arm.until_tick = t + 190;
+  SimulatedClock clock;
+  StopFlag stop;
+  AllocationCount counter;
+  counter.start = 1;  // tick 0 is the warm-up (the first state read)
+  counter.end = ticks - 1;
+  DaemonOptions options;
+  options.max_ticks = ticks;
+  options.observer = &counter;
+  run_daemon(config, clock, io, arm, stop, options);
+  EXPECT_EQ(counter.allocations, 0);
+  // It did run every kind: every request got its final reply, and recover found a fault.
+  for (const ScriptEntry& e : script) EXPECT_NE(io.final_reply(e.request.id), nullptr) << e.request.id;
+  EXPECT_EQ(io.final_reply(id)->reply.kind, ReplyKind::kCompleted);
+  EXPECT_EQ(last_reason(io, id), "");  // not "not in fault: nothing to recover"
+}
+
+}  // namespace
+}  // namespace helix::runtime

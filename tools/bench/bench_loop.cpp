@@ -1,0 +1,173 @@
+// bench_loop: helixd's controller loop at its configured rate (1 kHz) on the steady clock with
+// the simulated arm, cycling through every request kind, for --seconds (default 60). Prints
+// the wake-up latency (p50, p99, p99.9, max), the compute time per tick for each request kind
+// (p50, p99, max) and the overruns. A plain executable, not a test: timing depends on the machine.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "backend/simulated_arm.hpp"
+#include "clock/clock.hpp"
+#include "config/daemon_config.hpp"
+#include "controller/controller.hpp"
+#include "daemon/daemon.hpp"
+#include "helix/input_error.hpp"
+
+namespace {
+
+using namespace helix::runtime;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+helix::runtime::StopFlag g_stop;
+void on_signal(int) { g_stop.request(); }
+
+// Feeds a fixed cycle of requests: each waits for the previous one's final reply, except the
+// stop, which is sent a while into the move before it (so it really decelerates). Real-time
+// safe: fixed arrays, no allocation.
+class CyclingIo final : public ControllerIo {
+ public:
+  struct Step {
+    MotionRequest request;
+    bool wait_for_previous = true;  // false: send `delay_ticks` after the previous was sent
+    int delay_ticks = 0;
+  };
+
+  explicit CyclingIo(std::vector<Step> steps) : steps_(std::move(steps)) {}
+
+  bool poll_request(MotionRequest& request) override {
+    const Step& s = steps_[next_];
+    const bool due = s.wait_for_previous ? previous_done_ && tick_ >= done_tick_ + 20
+                                         : tick_ >= sent_tick_ + static_cast<uint64_t>(s.delay_ticks);
+    if (!due) return false;
+    request = s.request;
+    request.id = ++id_;
+    current_kind_ = request.kind;
+    sent_tick_ = tick_;
+    previous_done_ = false;
+    next_ = (next_ + 1) % steps_.size();
+    return true;
+  }
+  void publish_reply(const MotionReply& reply) override {
+    if (reply.request_id != id_) return;
+    const size_t k = static_cast<size_t>(current_kind_);
+    if (reply.kind == ReplyKind::kAccepted) return;
+    if (reply.kind == ReplyKind::kCompleted) ++completed_[k];
+    if (reply.kind == ReplyKind::kFailed) ++failed_[k];
+    if (reply.kind == ReplyKind::kRejected) ++rejected_[k];
+    previous_done_ = true;
+    done_tick_ = tick_;
+  }
+  void publish_joint_state(const JointStateSample& state) override { tick_ = state.sequence; }
+  void publish_joint_command(const JointCommandSample&) override {}
+  void publish_status(const ControllerStatus&) override {}
+
+  void print_outcomes() const {
+    for (size_t k = 0; k < 6; ++k) {
+      if (completed_[k] + failed_[k] + rejected_[k] == 0) continue;
+      std::printf("  %-12s completed %llu, failed %llu, rejected %llu\n", to_string(static_cast<RequestKind>(k)),
+                  static_cast<unsigned long long>(completed_[k]), static_cast<unsigned long long>(failed_[k]),
+                  static_cast<unsigned long long>(rejected_[k]));
+    }
+  }
+
+ private:
+  std::vector<Step> steps_;
+  size_t next_ = 0;
+  uint32_t id_ = 0;
+  RequestKind current_kind_ = RequestKind::kHold;
+  uint64_t tick_ = 0;
+  uint64_t sent_tick_ = 0;
+  uint64_t done_tick_ = 0;
+  bool previous_done_ = true;
+  std::array<uint64_t, 6> completed_{}, failed_{}, rejected_{};
+};
+
+MotionRequest joints(const std::vector<double>& q_deg, double speed_scale) {
+  MotionRequest r;
+  r.kind = RequestKind::kMoveJoints;
+  r.joint_count = static_cast<uint8_t>(q_deg.size());
+  for (size_t i = 0; i < q_deg.size(); ++i) r.q_target[i] = q_deg[i] * kDeg;
+  r.speed_scale = speed_scale;
+  return r;
+}
+
+std::vector<CyclingIo::Step> request_cycle() {
+  MotionRequest pose;  // the chapter 3 start pose of the cylinder tool's tip
+  pose.kind = RequestKind::kMovePose;
+  pose.ik_method = IkMethod::kDls;
+  const double c = std::sqrt(0.5);
+  pose.T_target = {c, c, 0, 0.5545, c, -c, 0, 0, 0, 0, -1, 0.5245, 0, 0, 0, 1};
+  MotionRequest point;  // chapter 3 forward reach with its wall, keeping the tool axis
+  point.kind = RequestKind::kMovePoint;
+  point.p_goal = {0.75, 0.0, 0.3};
+  point.keep_axis = true;
+  point.wall_count = 1;
+  point.walls[0] = {{0, 0, 1}, {0, 0, 0.29}};
+  MotionRequest stop;
+  stop.kind = RequestKind::kStop;
+  MotionRequest hold;
+  hold.kind = RequestKind::kHold;
+  return {
+      {joints({20, -10, 10, -100, 10, 100, 20}, 0.5)},
+      {pose},
+      {point},
+      {joints({-30, 20, -20, -120, -20, 120, -40}, 1.0)},
+      {stop, false, 250},
+      {hold},
+      {joints({0, 0, 0, -90, 0, 90, 0}, 1.0)},
+  };
+}
+
+void print_histogram(const char* name, const LatencyHistogram& h, bool with_p999) {
+  if (h.total() == 0) return;
+  std::printf("  %-12s ticks %8llu   p50 %8.2f us   p99 %8.2f us", name, static_cast<unsigned long long>(h.total()),
+              static_cast<double>(h.percentile_ns(0.50)) * 1e-3, static_cast<double>(h.percentile_ns(0.99)) * 1e-3);
+  if (with_p999) std::printf("   p99.9 %8.2f us", static_cast<double>(h.percentile_ns(0.999)) * 1e-3);
+  std::printf("   max %8.2f us\n", static_cast<double>(h.max_ns()) * 1e-3);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_loop: helixd's loop on the steady clock with the simulated arm"};
+  std::string config_file = HELIX_DEFAULT_DAEMON_CONFIG;
+  double seconds = 60.0;
+  app.add_option("--config", config_file, "daemon settings (YAML)")->capture_default_str();
+  app.add_option("--seconds", seconds, "how long to run")->capture_default_str()->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
+    std::signal(SIGINT, on_signal);
+    CyclingIo io(request_cycle());
+    SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+    SteadyClock clock;
+    LoopCounters counters;
+    DaemonOptions options;
+    options.max_ticks = static_cast<uint64_t>(seconds * config.rate_hz);
+    options.real_time = true;  // prints the one warning line when not permitted
+    options.counters_out = &counters;
+    std::printf("bench_loop: %.0f s at %g Hz on the steady clock, simulated arm, model %s, tool %s\n", seconds,
+                config.rate_hz, config.robot.name.c_str(), config.tool.c_str());
+    std::fflush(stdout);
+    run_daemon(config, clock, io, arm, g_stop, options);
+    std::printf("ticks %llu, overruns %llu (missed deadlines %llu)\n", static_cast<unsigned long long>(counters.ticks),
+                static_cast<unsigned long long>(counters.overruns),
+                static_cast<unsigned long long>(counters.missed_deadlines));
+    std::printf("wake-up latency (wake - deadline):\n");
+    print_histogram("all", counters.wakeup_latency, true);
+    std::printf("compute time per tick, by what the tick did:\n");
+    for (int c = 0; c < kTickCategories; ++c) {
+      print_histogram(category_name(c), counters.compute_by_category[static_cast<size_t>(c)], false);
+    }
+    print_histogram("all", counters.compute, true);
+    std::printf("requests:\n");
+    io.print_outcomes();
+    return 0;
+  } catch (const helix::InputError& e) {
+    std::fprintf(stderr, "bench_loop: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,145 @@
+// helixd: the control daemon. Normal runs: the fixed-rate loop on the steady clock, requests
+// and state over DDS, the simulated arm or an external driver as the config says.
+// --sim-time runs: a script of requests on the simulated clock and the simulated arm, headless
+// and deterministic, with a per-tick CSV log.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "backend/simulated_arm.hpp"
+#include "clock/clock.hpp"
+#include "config/daemon_config.hpp"
+#include "controller/request_validation.hpp"
+#include "daemon/daemon.hpp"
+#include "helix/input_error.hpp"
+#include "script/csv_log.hpp"
+#include "script/script.hpp"
+#ifdef HELIX_HAVE_DDS
+#include "dds/dds_arm_backend.hpp"
+#include "dds/dds_controller_io.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds/dds_settings.hpp"
+#endif
+
+namespace {
+
+helix::runtime::StopFlag g_stop;
+
+void on_signal(int) { g_stop.request(); }
+
+void install_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Replays the script; prints one line per request; 0 when every request completed.
+int run_sim_time(const helix::config::DaemonConfig& config, const std::string& script_file, uint64_t ticks,
+                 const std::string& log_file) {
+  using namespace helix::runtime;
+  ScriptIo io(load_script(script_file));
+  SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+  SimulatedClock clock;
+  std::unique_ptr<CsvLog> log;
+  if (!log_file.empty()) log = std::make_unique<CsvLog>(log_file, config.joint_count());
+  DaemonOptions options;
+  options.max_ticks = ticks;
+  options.observer = log.get();
+  const int status = run_daemon(config, clock, io, arm, g_stop, options);
+  log.reset();  // flush
+
+  int unfinished = 0;
+  for (const ScriptEntry& e : io.entries()) {
+    const RecordedReply* r = io.final_reply(e.request.id);
+    std::printf("helixd: request %u (%s, tick %llu): ", static_cast<unsigned>(e.request.id),
+                to_string(e.request.kind), static_cast<unsigned long long>(e.tick));
+    if (r == nullptr) {
+      std::printf("no reply (not released within %llu ticks)\n", static_cast<unsigned long long>(ticks));
+      ++unfinished;
+      continue;
+    }
+    std::printf("%s at tick %llu%s%s\n", to_string(r->reply.kind), static_cast<unsigned long long>(r->tick),
+                r->reply.reason[0] != '\0' ? ": " : "", r->reply.reason.data());
+    if (r->reply.kind != ReplyKind::kCompleted) ++unfinished;
+  }
+  if (status != 0) std::printf("helixd: ended in fault: %s\n", io.last_status().fault_reason.data());
+  if (unfinished > 0) {
+    std::printf("helixd: %d of %zu requests did not complete\n", unfinished, io.entries().size());
+    return 3;
+  }
+  return status;
+}
+
+int run_real_time(const helix::config::DaemonConfig& config) {
+  using namespace helix::runtime;
+#ifdef HELIX_HAVE_DDS
+  helix::dds::DdsSettings settings;
+  if (!config.dds.profile_file.empty()) settings.profile_file = config.dds.profile_file;
+  if (!config.dds.profile_name.empty()) settings.profile_name = config.dds.profile_name;
+  if (!config.dds.topic_prefix.empty()) settings.topic_prefix = config.dds.topic_prefix;
+  settings.domain_id = config.dds.domain_id;
+  helix::dds::validate(settings);
+  helix::dds::DdsParticipant participant(settings, "helixd");
+  helix::dds::DdsControllerIo io(participant);
+  std::unique_ptr<ArmBackend> backend;
+  if (config.backend == helix::config::BackendKind::kSimulated) {
+    backend = make_simulated_arm(config);
+  } else {
+    backend = std::make_unique<helix::dds::DdsArmBackend>(participant, config.joint_count());
+  }
+  SteadyClock clock;
+  DaemonOptions options;
+  options.real_time = true;
+  std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d, topics %s/...\n", config.rate_hz,
+               config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
+               settings.domain_id, settings.topic_prefix.c_str());
+  const int status = run_daemon(config, clock, io, *backend, g_stop, options);
+  std::fprintf(stderr, "helixd: stopped%s\n", status != 0 ? " (in fault)" : "");
+  return status;
+#else
+  (void)config;
+  std::fprintf(stderr, "helixd: built without DDS: only --sim-time runs are possible\n");
+  return 2;
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"helixd: the helix control daemon (fixed-rate loop, limit enforcer, DDS)"};
+  std::string config_file = HELIX_DEFAULT_DAEMON_CONFIG;
+  bool sim_time = false;
+  std::string script_file;
+  std::string log_file;
+  uint64_t ticks = 0;
+  app.add_option("--config", config_file, "daemon settings (YAML)")->capture_default_str();
+  app.add_flag("--sim-time", sim_time, "run a script on simulated time, headless and deterministic");
+  app.add_option("--script", script_file, "--sim-time: the YAML list of requests");
+  app.add_option("--ticks", ticks, "--sim-time: number of ticks to run");
+  app.add_option("--log", log_file, "--sim-time: per-tick CSV log");
+  try {
+    app.parse(argc, argv);
+    if (sim_time && (script_file.empty() || ticks == 0)) {
+      throw CLI::ValidationError("--sim-time", "needs --script FILE and --ticks N");
+    }
+    if (!sim_time && (!script_file.empty() || !log_file.empty() || ticks != 0)) {
+      throw CLI::ValidationError("--script/--ticks/--log", "only with --sim-time");
+    }
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
+    install_signal_handlers();
+    return sim_time ? run_sim_time(config, script_file, ticks, log_file) : run_real_time(config);
+  } catch (const helix::InputError& e) {
+    std::cerr << "helixd: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "helixd: error: " << e.what() << "\n";
+    return 1;
+  }
+}
