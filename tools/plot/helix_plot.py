@@ -319,7 +319,7 @@ def plot_compare(d, prefix):
         axes[2].plot(it, [None if x is None else x * 1000 for x in s["wall_distance"]], **kw)
     axes[0].set_yscale("log")
     axes[0].axhline(3.0, color="gray", linestyle=":", linewidth=1.2)
-    axes[0].text(0.99, 3.0, "3 mm tolerance", transform=axes[0].get_yaxis_transform(), ha="right",
+    axes[0].text(0.01, 3.0, "3 mm tolerance", transform=axes[0].get_yaxis_transform(), ha="left",
                  va="bottom", color="gray")
     axes[0].set_ylabel("distance to goal (mm, log)")
     axes[1].set_ylabel("tool-axis change (deg)\nangle from the start axis")
