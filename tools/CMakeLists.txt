@@ -3,6 +3,7 @@ add_executable(helix
   helix/main.cpp
   helix/cli_common.cpp
   helix/kin_command.cpp
+  helix/reach_command.cpp
   helix/ik_command.cpp
   helix/calib_command.cpp
   helix/plot_command.cpp

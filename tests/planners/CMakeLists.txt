@@ -8,3 +8,7 @@ helix_add_test(test_tool_tip_controller
 helix_add_test(test_ik_solvers
   SOURCES test_ik_solvers.cpp
   LIBS helix::planners helix::config)
+# Runs the helix binary (HELIX_BIN_DIR).
+helix_add_test(test_reach_command
+  SOURCES test_reach_command.cpp)
+add_dependencies(test_reach_command helix)

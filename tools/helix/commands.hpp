@@ -6,6 +6,7 @@
 namespace helix::cli {
 
 void register_kin_command(CLI::App& app);
+void register_reach_command(CLI::App& app);
 void register_ik_command(CLI::App& app);
 void register_calib_command(CLI::App& app);
 void register_plot_command(CLI::App& app);

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"helix: kinematics, inverse kinematics, calibration and plots for serial arms"};
   app.require_subcommand(1);
   helix::cli::register_kin_command(app);
+  helix::cli::register_reach_command(app);
   helix::cli::register_ik_command(app);
   helix::cli::register_calib_command(app);
   helix::cli::register_plot_command(app);
