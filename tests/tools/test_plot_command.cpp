@@ -135,6 +135,19 @@ TEST_F(PlotCommand, CompareFromTraces) {
   expect_images("compare");
 }
 
+// The real comparison: plot compare runs `helix reach` four times. Skipped while the binary
+// has no reach command (it lands separately).
+TEST_F(PlotCommand, CompareRunsTheFourControllers) {
+  if (helix("reach --help") != 0) GTEST_SKIP() << "helix has no reach command in this build";
+  ASSERT_EQ(helix("plot compare --case backward " + out("backward")), 0);
+  expect_images("backward");
+  const std::string json = read(dir_ / "backward.json");
+  for (const char* c : {"ik", "angle", "wall", "angle_wall"}) {
+    EXPECT_NE(json.find("\"controller\": \"" + std::string(c) + "\""), std::string::npos) << c;
+    EXPECT_TRUE(fs::exists(dir_ / ("backward." + std::string(c) + ".csv"))) << c;
+  }
+}
+
 TEST_F(PlotCommand, BadTraceNamesFileAndLine) {
   const fs::path bad = dir_ / "bad.csv";
   std::ofstream(bad) << "iteration,q1,q2,q3,q4,q5,q6,q7,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change\n"
