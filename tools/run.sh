@@ -1,12 +1,8 @@
 #!/usr/bin/env bash
-# The README's run command: set up, build, then the main job.
+# The README's run command: set up, build, then the main job: helixd on the simulated arm at
+# 1 kHz, publishing over DDS on 127.0.0.1 (config/helixd.yaml). Stop it with Ctrl-C.
+# Drive it from a second terminal with build/bin/helixctl (see the README).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh >/dev/null
-bin=build/bin
-echo "== helix kin fk: Panda, seed case 2 (degrees)"
-$bin/helix kin fk --deg 0 -40 0 -110 0 90 0
-echo "== helix kin manip at the same pose"
-$bin/helix kin manip --deg 0 -40 0 -110 0 90 0
-echo "== helix kin singular at q = 0"
-$bin/helix kin singular 0 0 0 0 0 0 0
+exec build/bin/helixd --config config/helixd.yaml "$@"
