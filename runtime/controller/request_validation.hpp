@@ -8,6 +8,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "controller/motion_names.hpp"
 #include "controller/motion_types.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
@@ -22,52 +23,6 @@ namespace helix::runtime {
   std::vsnprintf(reason.data(), reason.size(), format, args);
   va_end(args);
 }
-
-inline const char* to_string(RequestKind kind) {
-  switch (kind) {
-    case RequestKind::kMoveJoints: return "move_joints";
-    case RequestKind::kMovePose: return "move_pose";
-    case RequestKind::kMovePoint: return "move_point";
-    case RequestKind::kStop: return "stop";
-    case RequestKind::kHold: return "hold";
-    case RequestKind::kRecover: return "recover";
-  }
-  return "unknown";
-}
-
-inline const char* to_string(ControllerState state) {
-  switch (state) {
-    case ControllerState::kIdle: return "idle";
-    case ControllerState::kMoving: return "moving";
-    case ControllerState::kHolding: return "holding";
-    case ControllerState::kFault: return "fault";
-  }
-  return "unknown";
-}
-
-inline const char* to_string(ReplyKind kind) {
-  switch (kind) {
-    case ReplyKind::kAccepted: return "accepted";
-    case ReplyKind::kRejected: return "rejected";
-    case ReplyKind::kCompleted: return "completed";
-    case ReplyKind::kFailed: return "failed";
-  }
-  return "unknown";
-}
-
-inline const char* to_string(IkMethod method) {
-  switch (method) {
-    case IkMethod::kNewton: return "newton";
-    case IkMethod::kTranspose: return "transpose";
-    case IkMethod::kRedundancy: return "redundancy";
-    case IkMethod::kDls: return "dls";
-    case IkMethod::kBest: return "best";
-  }
-  return "unknown";
-}
-
-inline bool is_known(RequestKind kind) { return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kRecover); }
-inline bool is_known(IkMethod method) { return static_cast<uint8_t>(method) <= static_cast<uint8_t>(IkMethod::kBest); }
 
 // Distance of a point to wall w's plane, positive on the allowed side (unit normal assumed).
 inline double wall_distance(const Wall& w, const Vec3& p) {

@@ -16,10 +16,6 @@ static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::JointState
 static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.q_target())>> == kMaxJoints);
 static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.walls())>> == kMaxWalls);
 
-constexpr int kRequestKindCount = 6;
-constexpr int kIkMethodCount = 5;
-constexpr const char* kIkMethodNames[kIkMethodCount] = {"newton", "transpose", "redundancy",
-                                                        "dls", "best"};
 
 template <typename Sample, typename Idl>
 void stream_to_idl(const Sample& in, uint64_t stamp_ns, Idl& out) {
@@ -141,12 +137,12 @@ void to_idl(const MotionRequest& in, msg::MotionRequest& out) {
 
 bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
   const auto kind = static_cast<uint32_t>(in.kind());
-  if (kind >= kRequestKindCount) {
+  if (kind > 255 || !runtime::is_known(static_cast<RequestKind>(kind))) {
     set_reason(why, "unknown request kind " + std::to_string(kind));
     return false;
   }
   const auto method = static_cast<uint32_t>(in.ik_method());
-  if (method >= kIkMethodCount) {
+  if (method > 255 || !runtime::is_known(static_cast<IkMethod>(method))) {
     set_reason(why, "unknown IK method " + std::to_string(method) +
                         " (newton, transpose, redundancy, dls, best)");
     return false;
@@ -222,53 +218,6 @@ void set_reason(Reason& reason, const std::string& text) {
 
 std::string reason_text(const Reason& reason) {
   return std::string(reason.data(), strnlen(reason.data(), reason.size()));
-}
-
-const char* to_string(RequestKind kind) {
-  switch (kind) {
-    case RequestKind::kMoveJoints: return "move_joints";
-    case RequestKind::kMovePose: return "move_pose";
-    case RequestKind::kMovePoint: return "move_point";
-    case RequestKind::kStop: return "stop";
-    case RequestKind::kHold: return "hold";
-    case RequestKind::kRecover: return "recover";
-  }
-  return "unknown";
-}
-
-const char* to_string(IkMethod method) {
-  const auto index = static_cast<int>(method);
-  return index >= 0 && index < kIkMethodCount ? kIkMethodNames[index] : "unknown";
-}
-
-const char* to_string(ReplyKind kind) {
-  switch (kind) {
-    case ReplyKind::kAccepted: return "accepted";
-    case ReplyKind::kRejected: return "rejected";
-    case ReplyKind::kCompleted: return "completed";
-    case ReplyKind::kFailed: return "failed";
-  }
-  return "unknown";
-}
-
-const char* to_string(ControllerState state) {
-  switch (state) {
-    case ControllerState::kIdle: return "idle";
-    case ControllerState::kMoving: return "moving";
-    case ControllerState::kHolding: return "holding";
-    case ControllerState::kFault: return "fault";
-  }
-  return "unknown";
-}
-
-bool parse_ik_method(const std::string& name, IkMethod& method) {
-  for (int i = 0; i < kIkMethodCount; ++i) {
-    if (name == kIkMethodNames[i]) {
-      method = static_cast<IkMethod>(i);
-      return true;
-    }
-  }
-  return false;
 }
 
 uint64_t monotonic_now_ns() {

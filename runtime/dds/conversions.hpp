@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "controller/motion_names.hpp"
 #include "controller/motion_types.hpp"
 #include "helix/msg/ControllerStatus.h"
 #include "helix/msg/JointCommand.h"
@@ -52,12 +53,10 @@ bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why);
 void set_reason(Reason& reason, const std::string& text);
 std::string reason_text(const Reason& reason);
 
-const char* to_string(RequestKind kind);
-const char* to_string(IkMethod method);
-const char* to_string(ReplyKind kind);
-const char* to_string(ControllerState state);
-// "newton", "transpose", "redundancy", "dls", "best"; false for anything else.
-bool parse_ik_method(const std::string& name, IkMethod& method);
+// The enum names live with the types (controller/motion_names.hpp); re-exported here for the
+// bridge's users.
+using runtime::parse_ik_method;
+using runtime::to_string;
 
 // CLOCK_MONOTONIC in ns: the stamp the latency measurements compare (same host).
 uint64_t monotonic_now_ns();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <numbers>
 
@@ -15,7 +16,9 @@ namespace {
 const std::string kSource = HELIX_SOURCE_DIR;
 
 std::string write_config(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "helix_daemon_config_test";
+  // One folder per process: CTest runs these tests in parallel, each in its own process.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("helix_daemon_config_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string file = (dir / name).string();
   std::ofstream(file) << text;

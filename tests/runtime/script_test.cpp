@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -21,7 +22,9 @@ const std::string kSource = HELIX_SOURCE_DIR;
 const std::string kDemo = kSource + "/config/demo-script.yaml";
 
 std::string temp_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "helix_script_test";
+  // One folder per process: CTest runs these tests in parallel, each in its own process.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("helix_script_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

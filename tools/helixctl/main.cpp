@@ -104,7 +104,7 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
       break;
     }
     case RequestKind::kMovePose: {
-      if (!helix::dds::parse_ik_method(o.method, r.ik_method)) {
+      if (!helix::dds::parse_ik_method(o.method.c_str(), r.ik_method)) {
         throw helix::InputError("", 0, "--method", "unknown IK method '" + o.method + "'");
       }
       if (!o.T.empty()) {
