@@ -37,32 +37,33 @@ inline void exp_joint(const Twist& S, double theta, Mat3& R, Vec3& p) {
   p = s * v + one_c * wxv + (theta - s) * wv * w;
 }
 
-template <int N>
-Mat4 fk_space(const ArmModel<N>& model, const JointVector<N>& q) {
+// The running product e^[S1]q1 ... e^[Si]qi kept as (R, p): the loop every PoE algorithm here
+// shares (FK in both forms, both Jacobians, joint frames). Start it at M for the body form.
+struct PoeProduct {
   Mat3 R = Mat3::Identity();
   Vec3 p = Vec3::Zero();
-  Mat3 Ri;
-  Vec3 pi;
-  for (int i = 0; i < N; ++i) {
-    exp_joint(model.S_space.col(i), q(i), Ri, pi);
+
+  void multiply_joint(const Twist& S, double theta) {
+    Mat3 Ri;
+    Vec3 pi;
+    exp_joint(S, theta, Ri, pi);
     p += R * pi;
     R = R * Ri;
   }
-  return compose(make_transform(R, p), model.M_home);
+};
+
+template <int N>
+Mat4 fk_space(const ArmModel<N>& model, const JointVector<N>& q) {
+  PoeProduct product;
+  for (int i = 0; i < N; ++i) product.multiply_joint(model.S_space.col(i), q(i));
+  return compose(make_transform(product.R, product.p), model.M_home);
 }
 
 template <int N>
 Mat4 fk_body(const ArmModel<N>& model, const JointVector<N>& q) {
-  Mat3 R = model.M_home.template topLeftCorner<3, 3>();
-  Vec3 p = model.M_home.template topRightCorner<3, 1>();
-  Mat3 Ri;
-  Vec3 pi;
-  for (int i = 0; i < N; ++i) {
-    exp_joint(model.B_body.col(i), q(i), Ri, pi);
-    p += R * pi;
-    R = R * Ri;
-  }
-  return make_transform(R, p);
+  PoeProduct product{model.M_home.template topLeftCorner<3, 3>(), model.M_home.template topRightCorner<3, 1>()};
+  for (int i = 0; i < N; ++i) product.multiply_joint(model.B_body.col(i), q(i));
+  return make_transform(product.R, product.p);
 }
 
 }  // namespace helix

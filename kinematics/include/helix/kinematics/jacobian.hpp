@@ -16,49 +16,32 @@ namespace helix {
 template <int N>
 void fk_jacobian_space(const ArmModel<N>& model, const JointVector<N>& q, Mat4& T_sb,
                        Jacobian<N>& J_s) {
-  Mat3 R = Mat3::Identity();
-  Vec3 p = Vec3::Zero();
-  Mat3 Ri;
-  Vec3 pi;
+  PoeProduct product;
   for (int i = 0; i < N; ++i) {
-    J_s.col(i) = adjoint_apply(R, p, model.S_space.col(i));
-    exp_joint(model.S_space.col(i), q(i), Ri, pi);
-    p += R * pi;
-    R = R * Ri;
+    J_s.col(i) = adjoint_apply(product.R, product.p, model.S_space.col(i));
+    product.multiply_joint(model.S_space.col(i), q(i));
   }
-  T_sb = compose(make_transform(R, p), model.M_home);
+  T_sb = compose(make_transform(product.R, product.p), model.M_home);
 }
 
 template <int N>
 Jacobian<N> jacobian_space(const ArmModel<N>& model, const JointVector<N>& q) {
-  Mat3 R = Mat3::Identity();
-  Vec3 p = Vec3::Zero();
-  Mat3 Ri;
-  Vec3 pi;
+  PoeProduct product;
   Jacobian<N> J_s;
   for (int i = 0; i < N; ++i) {
-    J_s.col(i) = adjoint_apply(R, p, model.S_space.col(i));
-    if (i + 1 == N) break;  // the last joint's exponential is not needed
-    exp_joint(model.S_space.col(i), q(i), Ri, pi);
-    p += R * pi;
-    R = R * Ri;
+    J_s.col(i) = adjoint_apply(product.R, product.p, model.S_space.col(i));
+    if (i + 1 < N) product.multiply_joint(model.S_space.col(i), q(i));  // the last one is not needed
   }
   return J_s;
 }
 
 template <int N>
 Jacobian<N> jacobian_body(const ArmModel<N>& model, const JointVector<N>& q) {
-  Mat3 R = Mat3::Identity();
-  Vec3 p = Vec3::Zero();
-  Mat3 Ri;
-  Vec3 pi;
+  PoeProduct product;  // e^-[Bn]qn ... e^-[B(i+1)]q(i+1)
   Jacobian<N> J_b;
   for (int i = N - 1; i >= 0; --i) {
-    J_b.col(i) = adjoint_apply(R, p, model.B_body.col(i));
-    if (i == 0) break;
-    exp_joint(model.B_body.col(i), -q(i), Ri, pi);
-    p += R * pi;
-    R = R * Ri;
+    J_b.col(i) = adjoint_apply(product.R, product.p, model.B_body.col(i));
+    if (i > 0) product.multiply_joint(model.B_body.col(i), -q(i));
   }
   return J_b;
 }

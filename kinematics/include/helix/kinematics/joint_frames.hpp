@@ -24,15 +24,10 @@ template <int N>
 void joint_frames_space(const ArmModel<N>& model, const JointVector<N>& q,
                         const JointPoints<N>& origins_home,
                         std::array<Mat4, static_cast<size_t>(N)>& T_s_joint) {
-  Mat3 R = Mat3::Identity();
-  Vec3 p = Vec3::Zero();
-  Mat3 Ri;
-  Vec3 pi;
+  PoeProduct product;
   for (int i = 0; i < N; ++i) {
-    exp_joint(model.S_space.col(i), q(i), Ri, pi);
-    p += R * pi;
-    R = R * Ri;
-    T_s_joint[static_cast<size_t>(i)] = make_transform(R, R * origins_home.col(i) + p);
+    product.multiply_joint(model.S_space.col(i), q(i));
+    T_s_joint[static_cast<size_t>(i)] = make_transform(product.R, product.R * origins_home.col(i) + product.p);
   }
 }
 
