@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 
 #include "helix/calibration/atomic_file.hpp"
 #include "helix/calibration/text_lines.hpp"
@@ -72,6 +73,26 @@ void expect_end(TextLines& lines, const std::string& promised) {
   }
 }
 
+// A point set that each frame of a file repeats: its name in messages, its point count (from the
+// header) and where its frames go.
+struct FrameSet {
+  const char* name;
+  int count;
+  std::vector<Points>* frames;
+};
+
+// Reads the `frames` frames the header promised, each the sets' points in the order given, then
+// the end of the file. `frame_lines`, when given, gets the line of each frame's first point.
+void read_frames(TextLines& lines, int frames, std::initializer_list<FrameSet> sets,
+                 std::vector<int>* frame_lines) {
+  for (int k = 0; k < frames; ++k) {
+    if (frame_lines != nullptr) frame_lines->push_back(lines.line() + 1);
+    for (const FrameSet& set : sets)
+      set.frames->push_back(read_points(lines, set.count, frame_field(set.name, k, frames)));
+  }
+  expect_end(lines, std::to_string(frames) + " frames");
+}
+
 void append_point(std::string& out, const Vec3& p) {
   char buffer[96];
   // Round-to-zero values print as 0.00, not -0.00, like the fixtures.
@@ -97,13 +118,7 @@ CalReadings read_calreadings(const std::string& path) {
   TextLines lines(path);
   CalReadings out;
   const std::vector<int> n = read_header(lines, {"N_D", "N_A", "N_C", "N_frames"}, out.name);
-  for (int k = 0; k < n[3]; ++k) {
-    out.frame_lines.push_back(lines.line() + 1);
-    out.D.push_back(read_points(lines, n[0], frame_field("D", k, n[3])));
-    out.A.push_back(read_points(lines, n[1], frame_field("A", k, n[3])));
-    out.C.push_back(read_points(lines, n[2], frame_field("C", k, n[3])));
-  }
-  expect_end(lines, std::to_string(n[3]) + " frames");
+  read_frames(lines, n[3], {{"D", n[0], &out.D}, {"A", n[1], &out.A}, {"C", n[2], &out.C}}, &out.frame_lines);
   return out;
 }
 
@@ -111,11 +126,7 @@ EmPivotReadings read_empivot(const std::string& path) {
   TextLines lines(path);
   EmPivotReadings out;
   const std::vector<int> n = read_header(lines, {"N_G", "N_frames"}, out.name);
-  for (int k = 0; k < n[1]; ++k) {
-    out.frame_lines.push_back(lines.line() + 1);
-    out.G.push_back(read_points(lines, n[0], frame_field("G", k, n[1])));
-  }
-  expect_end(lines, std::to_string(n[1]) + " frames");
+  read_frames(lines, n[1], {{"G", n[0], &out.G}}, &out.frame_lines);
   return out;
 }
 
@@ -123,12 +134,7 @@ OptPivotReadings read_optpivot(const std::string& path) {
   TextLines lines(path);
   OptPivotReadings out;
   const std::vector<int> n = read_header(lines, {"N_D", "N_H", "N_frames"}, out.name);
-  for (int k = 0; k < n[2]; ++k) {
-    out.frame_lines.push_back(lines.line() + 1);
-    out.D.push_back(read_points(lines, n[0], frame_field("D", k, n[2])));
-    out.H.push_back(read_points(lines, n[1], frame_field("H", k, n[2])));
-  }
-  expect_end(lines, std::to_string(n[2]) + " frames");
+  read_frames(lines, n[2], {{"D", n[0], &out.D}, {"H", n[1], &out.H}}, &out.frame_lines);
   return out;
 }
 
@@ -138,9 +144,7 @@ Output1 read_output1(const std::string& path) {
   const std::vector<int> n = read_header(lines, {"N_C", "N_frames"}, out.name);
   out.em_post = read_point(lines, "EM pivot post");
   out.optical_post = read_point(lines, "optical pivot post");
-  for (int k = 0; k < n[1]; ++k)
-    out.C_expected.push_back(read_points(lines, n[0], frame_field("C_expected", k, n[1])));
-  expect_end(lines, std::to_string(n[1]) + " frames");
+  read_frames(lines, n[1], {{"C_expected", n[0], &out.C_expected}}, nullptr);
   return out;
 }
 
