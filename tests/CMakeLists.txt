@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # Replaces the global allocation functions of the test binaries that link it.
-add_library(helix_test_support STATIC support/allocation_counter.cpp)
+# Also the scratch folders (support/temp_file.hpp) that tests write their files in.
+add_library(helix_test_support STATIC support/allocation_counter.cpp support/temp_file.cpp)
 target_include_directories(helix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # Real calibration data sets live beside the project (../shared/fixtures) and are read in place,

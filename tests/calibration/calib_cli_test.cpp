@@ -1,7 +1,6 @@
 // `helix calib` end to end: the built binary on fixture data and on malformed copies of it.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "temp_file.hpp"
 
 namespace {
 
@@ -32,12 +33,9 @@ struct CliRun {
 class CalibCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("helix_calib_cli_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "data");
     fs::create_directories(dir_ / "out");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   CliRun run(const std::string& args) const {
     const std::string cmd = "cd '" + (dir_ / "out").string() + "' && '" + kHelix + "' " + args + " >'" +
@@ -58,7 +56,8 @@ class CalibCli : public ::testing::Test {
     return static_cast<size_t>(std::distance(fs::directory_iterator(p), fs::directory_iterator{}));
   }
 
-  fs::path dir_;
+  const helix::testing::TempDir scratch_{"helix-calib-cli"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(CalibCli, Pa1WritesOutputInFixtureFormatAndCompares) {

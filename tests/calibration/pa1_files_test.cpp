@@ -1,12 +1,12 @@
 // PA1 readers and writer: the fixture layout round-trips, and malformed files name their line.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "helix/calibration/pa1.hpp"
+#include "temp_file.hpp"
 
 namespace helix::calibration {
 namespace {
@@ -21,23 +21,7 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-class TempDir {
- public:
-  TempDir() : path_(fs::path(::testing::TempDir()) / ("helix_pa1_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name, const std::string& content) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p) << content;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using helix::testing::TempDir;
 
 TEST(Pa1Files, FixtureOutput1RoundTripsByteForByte) {
   for (char set = 'a'; set <= 'g'; ++set) {
@@ -69,7 +53,7 @@ TEST(Pa1Files, ReadersGiveTheHeaderCounts) {
 }
 
 TEST(Pa1Files, WriterOutputReadsBack) {
-  TempDir dir;
+  const TempDir dir("helix-pa1");
   const Pa1Result r = run_pa1(read_pa1_inputs(kDir, "pa1-unknown-h"), "pa1-unknown-h-output1.txt");
   const std::string path = (dir.path() / "pa1-unknown-h-output1.txt").string();
   write_output1(path, r.output);
@@ -117,9 +101,9 @@ TEST(Pa1Files, MalformedCalbodyNamesLineAndExpectation) {
       {"nan", "1, 1, 1, x.txt\n1, 2, 3\nnan, 1, 1\n1, 1, 1\n", 3,
        "'a point 1 of 1': expected a finite number, got 'nan'"},
   };
-  TempDir dir;
+  const TempDir dir("helix-pa1");
   for (const Malformed& c : cases) {
-    const std::string path = dir.file("calbody.txt", c.content);
+    const std::string path = dir.write("calbody.txt", c.content);
     try {
       read_calbody(path);
       ADD_FAILURE() << c.what << " accepted";
@@ -133,9 +117,9 @@ TEST(Pa1Files, MalformedCalbodyNamesLineAndExpectation) {
 }
 
 TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
-  TempDir dir;
+  const TempDir dir("helix-pa1");
   // empivot promising 3 frames of 2 markers but holding 2 frames.
-  const std::string em = dir.file("em.txt", "2, 3, em.txt\n1,2,3\n4,5,6\n1,2,3\n4,5,6\n");
+  const std::string em = dir.write("em.txt", "2, 3, em.txt\n1,2,3\n4,5,6\n1,2,3\n4,5,6\n");
   try {
     read_empivot(em);
     ADD_FAILURE();
@@ -145,7 +129,7 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
               std::string::npos)
         << e.what();
   }
-  const std::string opt = dir.file("opt.txt", "1, 1, 1, opt.txt\n1,2,3\n");
+  const std::string opt = dir.write("opt.txt", "1, 1, 1, opt.txt\n1,2,3\n");
   try {
     read_optpivot(opt);
     ADD_FAILURE();
@@ -153,7 +137,7 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(std::string(e.what()).find("H (frame 1 of 1) point 1 of 1"), std::string::npos) << e.what();
   }
-  const std::string readings = dir.file("r.txt", "1, 1, 1, 1, r.txt\n1,2,3\n1,2,3\n1,2\n");
+  const std::string readings = dir.write("r.txt", "1, 1, 1, 1, r.txt\n1,2,3\n1,2,3\n1,2\n");
   try {
     read_calreadings(readings);
     ADD_FAILURE();
@@ -164,7 +148,7 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
         std::string::npos)
         << e.what();
   }
-  const std::string out1 = dir.file("o.txt", "1, 1, o.txt\n1,2,3\n");
+  const std::string out1 = dir.write("o.txt", "1, 1, o.txt\n1,2,3\n");
   try {
     read_output1(out1);
     ADD_FAILURE();
@@ -181,12 +165,12 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
 }
 
 TEST(Pa1Files, DegenerateFrameInPipelineNamesFileAndFrame) {
-  TempDir dir;
+  const TempDir dir("helix-pa1");
   // A calreadings frame whose D markers all coincide: registration must refuse it, naming the frame.
   std::string readings = "3, 3, 1, 1, r.txt\n";
   for (int i = 0; i < 3; ++i) readings += "1,1,1\n";
   readings += "0,0,0\n1,0,0\n0,1,0\n5,5,5\n";
-  const std::string path = dir.file("r.txt", readings);
+  const std::string path = dir.write("r.txt", readings);
   CalBody body;
   body.d = Points::Identity(3, 3);
   body.a = Points::Identity(3, 3);

@@ -4,56 +4,23 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "panda_variant_test.hpp"
 
 namespace helix {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const std::string kPanda = HELIX_SOURCE_DIR "/config/panda.yaml";
 
-class BadModel : public ::testing::Test {
+class BadModel : public testing::PandaVariantTest {
  protected:
-  // Writes the Panda file with one substring replaced; returns the 1-based line of the change.
-  int write_variant(const std::string& from, const std::string& to) {
-    std::string text = read_text(kPanda);
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    std::ofstream(path_) << text;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-  }
-
-  InputError load_error() {
-    try {
-      config::load_robot_model(path_);
-    } catch (const InputError& e) {
-      return e;
-    }
-    ADD_FAILURE() << "the bad file was accepted";
-    return InputError("", 0, "", "");
-  }
-
   void expect_error(int line, const std::string& field, const std::string& phrase) {
     const InputError e = load_error();
-    EXPECT_EQ(e.file(), path_);
+    EXPECT_EQ(e.file(), path());
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.field(), field) << e.what();
     EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(path_ + ":" + std::to_string(line)), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path() + ":" + std::to_string(line)), std::string::npos) << e.what();
   }
-
-  std::string path_ = (std::filesystem::temp_directory_path() /
-                       ("helix-bad-model-" + std::to_string(::getpid()) + ".yaml")).string();
-  void TearDown() override { std::filesystem::remove(path_); }
 };
 
 TEST(RobotModel, PandaLoads) {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_file.hpp"
+
 namespace {
 
 std::string helix_bin() { return std::string(HELIX_BIN_DIR) + "/helix"; }
@@ -29,16 +31,10 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-std::filesystem::path scratch_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("helix_reach_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 TEST(ReachCommand, ForwardReachWithWallWritesTheTrace) {
-  const auto dir = scratch_dir();
-  const auto csv = dir / "forward.csv";
-  ASSERT_EQ(run("reach --goal 0.75 0 0.3 --keep-axis --wall 0 0 1 0 0 0.29 --trace " + csv.string()), 0);
+  const helix::testing::TempDir dir("helix-reach-test");
+  const std::string csv = dir.file("forward.csv");
+  ASSERT_EQ(run("reach --goal 0.75 0 0.3 --keep-axis --wall 0 0 1 0 0 0.29 --trace " + csv), 0);
   std::ifstream in(csv);
   ASSERT_TRUE(in.good());
   std::string header;
@@ -62,12 +58,11 @@ TEST(ReachCommand, ForwardReachWithWallWritesTheTrace) {
   for (const auto& row : rows) EXPECT_GE(std::stod(row[16]), 0.0);
   // Only the renamed file is left, no temporary.
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
     (void)entry;
     ++files;
   }
   EXPECT_EQ(files, 1);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ReachCommand, ExitStatusIsNonZeroWhenNotConverged) {

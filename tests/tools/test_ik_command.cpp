@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_file.hpp"
+
 namespace {
 
 const std::string kHelix = HELIX_BIN_DIR "/helix";
@@ -19,11 +21,10 @@ struct IkRun {
 };
 
 IkRun run_ik(const std::string& args, const std::string& input) {
-  const std::string dir = ::testing::TempDir();
-  const std::string in_file = dir + "/ik_in.txt";
-  const std::string out_file = dir + "/ik_out.txt";
-  const std::string err_file = dir + "/ik_err.txt";
-  std::ofstream(in_file) << input;
+  const helix::testing::TempDir dir("helix-ik-test");
+  const std::string in_file = dir.write("ik_in.txt", input);
+  const std::string out_file = dir.file("ik_out.txt");
+  const std::string err_file = dir.file("ik_err.txt");
   const int status =
       std::system((kHelix + " ik " + args + " <" + in_file + " >" + out_file + " 2>" + err_file).c_str());
   IkRun run;

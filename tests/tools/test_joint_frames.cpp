@@ -5,16 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "allocation_counter.hpp"
 #include "config/robot_model_loader.hpp"
 #include "helix/kinematics/jacobian.hpp"
 #include "helix/kinematics/robot_description.hpp"
+#include "panda_variant_test.hpp"
 
 namespace helix {
 namespace {
@@ -116,32 +114,7 @@ TEST(JointOrigins, RandomConfigurationsStayOnTheirAxes) {
 }
 
 // The loader refuses an origin off its axis (naming line and key) and a partial set.
-class OriginFile : public ::testing::Test {
- protected:
-  int write_variant(const std::string& from, const std::string& to) {
-    std::ifstream in(kPanda);
-    std::stringstream s;
-    s << in.rdbuf();
-    std::string text = s.str();
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    std::ofstream(path_) << text;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-  }
-  InputError load_error() {
-    try {
-      config::load_robot_model(path_);
-    } catch (const InputError& e) {
-      return e;
-    }
-    ADD_FAILURE() << "the bad file was accepted";
-    return InputError("", 0, "", "");
-  }
-  void TearDown() override { std::filesystem::remove(path_); }
-  std::string path_ =
-      (std::filesystem::temp_directory_path() / ("helix-origin-" + std::to_string(::getpid()) + ".yaml")).string();
-};
+using OriginFile = testing::PandaVariantTest;
 
 TEST_F(OriginFile, OffAxisOriginIsRefused) {
   const int line = write_variant("origin: [0.0825, 0, 0.649]", "origin: [0.09, 0, 0.649]");
@@ -153,7 +126,7 @@ TEST_F(OriginFile, OffAxisOriginIsRefused) {
 
 TEST_F(OriginFile, AnyPointOnTheAxisIsAccepted) {
   write_variant("origin: [0.0825, 0, 0.649]", "origin: [0.0825, 0.5, 0.649]");  // axis 4 is along y
-  const RobotDescription robot = config::load_robot_model(path_);
+  const RobotDescription robot = config::load_robot_model(path());
   EXPECT_NEAR(robot.joints[3].origin_home->y(), 0.5, 0);
 }
 

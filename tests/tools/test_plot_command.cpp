@@ -12,6 +12,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "temp_file.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,12 +23,6 @@ const std::string kData = HELIX_SOURCE_DIR "/tests/tools/data";
 
 class PlotCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("helix-plot-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Runs helix with the arguments; returns its exit code, stderr text in *err.
   int helix(const std::string& args, std::string* err = nullptr) {
     const std::string err_file = (dir_ / "stderr.txt").string();
@@ -90,7 +86,8 @@ class PlotCommand : public ::testing::Test {
 
   std::string out(const std::string& prefix) const { return "--out " + (dir_ / prefix).string(); }
 
-  fs::path dir_;
+  const helix::testing::TempDir scratch_{"helix-plot-test"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(PlotCommand, RobotSpaceAndBodyAtSeedCase2) {
