@@ -26,7 +26,7 @@ TempDir::~TempDir() {
 std::string TempDir::file(const std::string& name) const { return (path_ / name).string(); }
 
 std::string TempDir::write(const std::string& name, const std::string& text) const {
-  const std::string target = file(name);
+  std::string target = file(name);
   std::ofstream out(target, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
