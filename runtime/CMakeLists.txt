@@ -24,7 +24,10 @@ add_library(helix_runtime STATIC
   backend/simulated_arm.cpp
   daemon/daemon.cpp
   script/script.cpp
-  script/csv_log.cpp)
+  script/csv_log.cpp
+  script/async_csv_log.cpp)
 add_library(helix::runtime ALIAS helix_runtime)
 target_include_directories(helix_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_runtime PUBLIC helix::config helix::planners)
+find_package(Boost REQUIRED)  # header-only: boost::lockfree (the logging thread's queue)
+find_package(Threads REQUIRED)
+target_link_libraries(helix_runtime PUBLIC helix::config helix::planners Boost::headers Threads::Threads)

@@ -16,11 +16,19 @@ class Clock {
 };
 
 // CLOCK_MONOTONIC with absolute-deadline sleeps (clock_nanosleep, TIMER_ABSTIME), so a late
-// wake-up never shifts the following deadlines.
+// wake-up never shifts the following deadlines. With a spin margin it sleeps to
+// deadline - margin and busy-waits on the clock for the rest: the timer's usual wake-up
+// latency (tens of us on a VM) falls inside the margin, so the thread is running at the
+// deadline; a wake-up later than the margin is as late as without it.
 class SteadyClock final : public Clock {
  public:
+  explicit SteadyClock(int64_t spin_margin_ns = 0) : spin_margin_ns_(spin_margin_ns) {}
   int64_t now_ns() override;
   void sleep_until_ns(int64_t deadline_ns) override;
+  int64_t spin_margin_ns() const { return spin_margin_ns_; }
+
+ private:
+  int64_t spin_margin_ns_;
 };
 
 // Time advances only when the loop sleeps (to exactly the deadline) or when a test says so:

@@ -112,14 +112,23 @@ void read_dds(const YamlField& d, DaemonConfig& c) {
 
 DaemonConfig load_daemon_config(const std::string& file) {
   const YamlField root = YamlField::load_file(file);
-  root.expect_only_keys({"rate_hz", "robot_model", "tool", "backend", "simulated_arm", "limits",
-                         "motion", "watchdog", "status_rate_hz", "dds"});
+  root.expect_only_keys({"rate_hz", "spin_margin_us", "robot_model", "tool", "backend", "simulated_arm",
+                         "limits", "motion", "watchdog", "status_rate_hz", "dds"});
   DaemonConfig c;
   c.source = file;
   if (root.has("rate_hz")) {
     const YamlField f = root["rate_hz"];
     c.rate_hz = f.as_positive_double();
     if (c.rate_hz < 1.0 || c.rate_hz > 10000.0) f.fail("must be in 1..10000 Hz");
+  }
+  if (root.has("spin_margin_us")) {
+    const YamlField f = root["spin_margin_us"];
+    c.spin_margin_us = f.as_double();
+    const double half_period_us = 0.5e6 / c.rate_hz;
+    if (!(c.spin_margin_us >= 0.0 && c.spin_margin_us <= half_period_us)) {
+      f.fail("must be in 0.." + std::to_string(static_cast<int>(half_period_us)) + " us (half the period), got " +
+             f.node().Scalar());
+    }
   }
   {
     const YamlField f = root["robot_model"];

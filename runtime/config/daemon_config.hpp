@@ -25,6 +25,10 @@ struct DaemonConfig {
   std::string source;  // the file it was read from
 
   double rate_hz = 1000.0;
+  // The loop sleeps to this much before each deadline, then spins on the clock to the deadline
+  // (steady clock only): the spin absorbs the timer's wake-up latency, at the price of this
+  // much busy CPU a tick. 0: sleep to the deadline itself.
+  double spin_margin_us = 0.0;
   std::string robot_model_file;  // resolved against the config's folder
   std::string tool;              // "" : the model's default tool
   RobotDescription robot;        // the loaded robot model (joint count: robot.joints.size())
@@ -57,6 +61,7 @@ struct DaemonConfig {
 
   int joint_count() const { return static_cast<int>(robot.joints.size()); }
   int64_t period_ns() const { return static_cast<int64_t>(1e9 / rate_hz + 0.5); }
+  int64_t spin_margin_ns() const { return static_cast<int64_t>(spin_margin_us * 1e3 + 0.5); }
 };
 
 DaemonConfig load_daemon_config(const std::string& file);

@@ -65,6 +65,7 @@ struct JointCommandSample {
 struct LoopStatistics {
   uint64_t ticks = 0;
   uint64_t overruns = 0;
+  uint64_t log_records_dropped = 0;  // per-tick log (helixd --log) rows dropped: queue full
   double wakeup_latency_p50_us = 0.0;
   double wakeup_latency_p99_us = 0.0;
   double wakeup_latency_max_us = 0.0;

@@ -24,21 +24,24 @@ class ControllerTask final : public LoopTask {
     record_.joint_count = N;
   }
 
-  // Real-time safe: the controller's tick, then the observer (the caller's promise).
-  int update(const TickContext& context) override {
-    const int category = controller_.update(context);
-    if (observer_ != nullptr) {
-      record_.tick = context.tick;
-      record_.time_s = context.time_s;
-      record_.state = controller_.state();
-      record_.active_request_id = controller_.active_request_id();
-      for (int i = 0; i < N; ++i) {
-        record_.q[static_cast<size_t>(i)] = controller_.measured_q()(i);
-        record_.q_cmd[static_cast<size_t>(i)] = controller_.commanded_q()(i);
-      }
-      observer_->on_tick(record_);
+  // Real-time safe: the controller's tick.
+  int update(const TickContext& context) override { return controller_.update(context); }
+
+  // Real-time safe: the observer (the caller's promise) sees the tick with its timing.
+  void after_tick(const TickContext& context, const TickTiming& timing, LoopCounters& counters) override {
+    if (observer_ == nullptr) return;
+    record_.tick = context.tick;
+    record_.time_s = context.time_s;
+    record_.state = controller_.state();
+    record_.active_request_id = controller_.active_request_id();
+    for (int i = 0; i < N; ++i) {
+      record_.q[static_cast<size_t>(i)] = controller_.measured_q()(i);
+      record_.q_cmd[static_cast<size_t>(i)] = controller_.commanded_q()(i);
     }
-    return category;
+    record_.wakeup_latency_ns = timing.wakeup_latency_ns;
+    record_.compute_ns = timing.compute_ns;
+    observer_->on_tick(record_);
+    counters.log_records_dropped = observer_->dropped_records();
   }
 
   const Controller<N>& controller() const { return controller_; }
@@ -62,6 +65,15 @@ int run_with(const config::DaemonConfig& config, Clock& clock, ControllerIo& io,
   loop->run(*task, stop, options.max_ticks);
   if (options.counters_out != nullptr) *options.counters_out = loop->counters();
   return task->controller().state() == ControllerState::kFault ? 1 : 0;
+}
+
+// Touches the stack the loop will use, so its first deep call (a QP step, a status with
+// snprintf) finds the pages mapped and locked instead of faulting them in mid-tick.
+[[gnu::noinline]] void prefault_stack() {
+  constexpr size_t kStackBytes = 256 * 1024;
+  unsigned char stack[kStackBytes];
+  for (size_t i = 0; i < kStackBytes; i += 4096) *static_cast<volatile unsigned char*>(&stack[i]) = 0;
+  asm volatile("" : : "r"(stack) : "memory");  // the writes must happen
 }
 
 }  // namespace
@@ -96,6 +108,7 @@ std::string enter_real_time(int sched_priority) {
   if (!may_lock || mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
     return "helixd: SCHED_FIFO on, but memory not locked (mlockall not permitted): page faults may delay ticks";
   }
+  prefault_stack();
   return "";
 }
 

@@ -9,7 +9,10 @@ double to_us(int64_t ns) { return static_cast<double>(ns) * 1e-3; }
 void LoopCounters::clear() {
   ticks = 0;
   overruns = 0;
+  compute_overruns = 0;
+  late_wake_overruns = 0;
   missed_deadlines = 0;
+  log_records_dropped = 0;
   consecutive_overruns = 0;
   wakeup_latency.clear();
   compute.clear();
@@ -20,6 +23,7 @@ LoopStatistics LoopCounters::statistics() const {
   LoopStatistics s;
   s.ticks = ticks;
   s.overruns = overruns;
+  s.log_records_dropped = log_records_dropped;
   s.wakeup_latency_p50_us = to_us(wakeup_latency.percentile_ns(0.50));
   s.wakeup_latency_p99_us = to_us(wakeup_latency.percentile_ns(0.99));
   s.wakeup_latency_max_us = to_us(wakeup_latency.max_ns());
@@ -51,13 +55,16 @@ uint64_t FixedRateLoop::run(LoopTask& task, const StopFlag& stop, uint64_t max_t
     counters_.compute_by_category[static_cast<size_t>(category)].record(end_ns - wake_ns);
     ++counters_.ticks;
     ++run_ticks;
+    task.after_tick(context, TickTiming{wake_ns - deadline_ns, end_ns - wake_ns}, counters_);
+    const int64_t done_ns = clock_.now_ns();
 
     deadline_ns += period_ns_;
-    if (end_ns > deadline_ns) {
-      const int64_t missed = (end_ns - deadline_ns) / period_ns_ + 1;
+    if (done_ns > deadline_ns) {
+      const int64_t missed = (done_ns - deadline_ns) / period_ns_ + 1;
       deadline_ns += missed * period_ns_;
       counters_.missed_deadlines += static_cast<uint64_t>(missed);
       ++counters_.overruns;
+      ++(end_ns - wake_ns > period_ns_ ? counters_.compute_overruns : counters_.late_wake_overruns);
       ++counters_.consecutive_overruns;
     } else {
       counters_.consecutive_overruns = 0;

@@ -1,7 +1,14 @@
 // The fixed-rate loop: sleeps to absolute deadlines on a Clock, measures each tick's wake-up
-// latency (wake - deadline) and compute time (end - wake), counts overruns (a tick that ends
-// after the next deadline) and skips the deadlines it missed rather than bursting to catch up,
-// so a late tick never makes the arm move faster. Real-time safe after construction.
+// latency (wake - deadline) and compute time (end of update() - wake), and counts overruns.
+//
+// An overrun is a tick whose work (update() and after_tick()) ends after the NEXT tick's
+// deadline, so the next tick cannot start on time. It is counted as a compute overrun when
+// the compute time alone exceeds the period, else as a late-wake overrun (the thread woke so
+// late that an ordinary tick still ran past the next deadline: the scheduler's or the host's
+// doing, not the work's). A tick that wakes late but finishes before the next deadline is not
+// an overrun; its lateness is in the wake-up histogram. After an overrun the deadlines already
+// passed are skipped rather than run in a burst, so a late tick never makes the arm move faster.
+// Real-time safe after construction.
 #pragma once
 
 #include <array>
@@ -18,8 +25,11 @@ inline constexpr int kTickCategories = 8;  // compute time is kept per category 
 
 struct LoopCounters {
   uint64_t ticks = 0;
-  uint64_t overruns = 0;
-  uint64_t missed_deadlines = 0;  // deadlines skipped because of overruns
+  uint64_t overruns = 0;            // = compute_overruns + late_wake_overruns
+  uint64_t compute_overruns = 0;    // compute time alone longer than the period
+  uint64_t late_wake_overruns = 0;  // the rest: woke too late to finish before the next deadline
+  uint64_t missed_deadlines = 0;    // deadlines skipped because of overruns
+  uint64_t log_records_dropped = 0;  // per-tick log records the logging thread had no room for
   int consecutive_overruns = 0;
   LatencyHistogram wakeup_latency;
   LatencyHistogram compute;                                   // every tick
@@ -37,12 +47,25 @@ struct TickContext {
   const LoopCounters* counters = nullptr;  // up to the previous tick
 };
 
+// This tick's timing, as the loop measured it.
+struct TickTiming {
+  int64_t wakeup_latency_ns = 0;  // wake - deadline
+  int64_t compute_ns = 0;         // update()'s duration
+};
+
 class LoopTask {
  public:
   virtual ~LoopTask() = default;
   // One tick; real-time safe. Returns the category (0 .. kTickCategories-1) its compute time
   // is counted under.
   virtual int update(const TickContext& context) = 0;
+  // Right after update() has been timed (e.g. to log the tick with its timing); real-time safe.
+  // counters are this loop's, for the task to add to (log_records_dropped).
+  virtual void after_tick(const TickContext& context, const TickTiming& timing, LoopCounters& counters) {
+    (void)context;
+    (void)timing;
+    (void)counters;
+  }
 };
 
 class FixedRateLoop {

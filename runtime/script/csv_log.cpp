@@ -12,7 +12,7 @@ CsvLog::CsvLog(const std::string& file, int joint_count) : joint_count_(joint_co
   std::fputs("tick,time_s,state,request", out_);
   for (int i = 1; i <= joint_count_; ++i) std::fprintf(out_, ",q%d", i);
   for (int i = 1; i <= joint_count_; ++i) std::fprintf(out_, ",qcmd%d", i);
-  std::fputc('\n', out_);
+  std::fputs(",wakeup_us,compute_us\n", out_);
 }
 
 CsvLog::~CsvLog() { std::fclose(out_); }
@@ -23,7 +23,8 @@ void CsvLog::on_tick(const TickRecord& r) {
   // "+ 0.0" turns -0.0 into 0.0, so a sign bit never makes two equal runs differ.
   for (int i = 0; i < joint_count_; ++i) std::fprintf(out_, ",%.9f", r.q[static_cast<size_t>(i)] + 0.0);
   for (int i = 0; i < joint_count_; ++i) std::fprintf(out_, ",%.9f", r.q_cmd[static_cast<size_t>(i)] + 0.0);
-  std::fputc('\n', out_);
+  std::fprintf(out_, ",%.3f,%.3f\n", static_cast<double>(r.wakeup_latency_ns) * 1e-3,
+               static_cast<double>(r.compute_ns) * 1e-3);
 }
 
 }  // namespace helix::runtime

@@ -1,8 +1,9 @@
-// The per-tick CSV log of --sim-time runs: a header, then one row per tick with
-//   tick,time_s,state,request,q1..qN,qcmd1..qcmdN
-// (measured, then commanded joint positions in rad). Fixed formatting (%.9f) and no wall-clock
-// time, so the same script gives the same bytes on every run. Written on the loop thread: fine
-// on simulated time only (a real-time run would hand rows to another thread).
+// The per-tick CSV log: a header, then one row per tick with
+//   tick,time_s,state,request,q1..qN,qcmd1..qcmdN,wakeup_us,compute_us
+// (measured, then commanded joint positions in rad; the tick's wake-up latency and compute
+// time, both 0 on the simulated clock). Fixed formatting (%.9f) and no wall-clock time, so the
+// same script gives the same bytes on every run. on_tick() writes on the calling thread: used
+// directly on simulated time only; steady-clock runs hand rows to AsyncCsvLog's thread.
 #pragma once
 
 #include <cstdio>

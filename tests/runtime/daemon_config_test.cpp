@@ -99,6 +99,9 @@ TEST(DaemonConfig, BadValuesNameLineAndKey) {
       {"nested.yaml", config_text("motion:\n  settle_time_s: 1\n"), 4, "motion.settle_time_s", "unknown key"},
       {"domain.yaml", config_text("dds:\n  domain_id: 300\n"), 4, "dds.domain_id", "0..232"},
       {"status.yaml", config_text("status_rate_hz: 5000\n"), 3, "status_rate_hz", "cannot exceed rate_hz"},
+      {"spin.yaml", config_text("spin_margin_us: 600\n"), 3, "spin_margin_us", "must be in 0..500 us"},
+      {"spin_negative.yaml", config_text("spin_margin_us: -1\n"), 3, "spin_margin_us", "must be in 0..500 us"},
+      {"spin_text.yaml", config_text("spin_margin_us: soon\n"), 3, "spin_margin_us", "number"},
       {"model.yaml", "robot_model: no_such_robot.yaml\n", 1, "robot_model", "no such file"},
       {"nomodel.yaml", "rate_hz: 1000\n", 1, "robot_model", "missing key"},
   };

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 namespace helix::runtime {
 namespace {
@@ -35,6 +37,29 @@ TEST(LatencyHistogram, PercentilesWithinBinResolution) {
   }
   EXPECT_LE(h.max_ns(), 1'000'000);
   EXPECT_GE(h.max_ns(), 999'000);
+}
+
+// The octave-first walk gives what a walk over every bin gives: the upper edge of the bin that
+// holds the rank-th sample (capped by the maximum), checked against the sorted samples.
+TEST(LatencyHistogram, PercentileIsTheBinOfTheRankedSample) {
+  std::mt19937_64 rng(7);
+  std::lognormal_distribution<double> d(9.0, 2.0);  // ~8 us median, tails into milliseconds
+  LatencyHistogram h;
+  std::vector<int64_t> samples;
+  for (int i = 0; i < 50000; ++i) {
+    samples.push_back(static_cast<int64_t>(d(rng)));
+    h.record(samples.back());
+  }
+  std::sort(samples.begin(), samples.end());
+  for (double p : {0.0, 0.001, 0.25, 0.5, 0.9, 0.99, 0.999, 0.9999, 1.0}) {
+    size_t rank = static_cast<size_t>(p * static_cast<double>(samples.size()) + 0.5);
+    rank = std::clamp<size_t>(rank, 1, samples.size());
+    const int64_t v = samples[rank - 1];
+    const int64_t got = h.percentile_ns(p);
+    EXPECT_GE(got, v) << p;
+    EXPECT_LE(got, std::max<int64_t>(v + v / 64 + 1, v)) << p;  // within the bin (1/64 octave)
+    EXPECT_LE(got, h.max_ns()) << p;
+  }
 }
 
 TEST(LatencyHistogram, NegativeCountsAsZeroAndHugeLandsInLastBin) {

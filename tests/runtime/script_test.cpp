@@ -1,5 +1,6 @@
 // Scripted --sim-time sessions: the script loader, byte-identical CSV logs on repeat, helixd
-// itself on config/demo-script.yaml, and zero allocations per tick after warm-up.
+// itself on config/demo-script.yaml, the logging thread of steady-clock runs, and zero
+// allocations per tick after warm-up (with the logging thread's hand-off too).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "allocation_counter.hpp"
 #include "controller/controller.hpp"
 #include "runtime_test_support.hpp"
+#include "script/async_csv_log.hpp"
 #include "script/csv_log.hpp"
 
 namespace helix::runtime {
@@ -128,18 +130,116 @@ TEST(CsvLog, SameSessionSameBytesInProcess) {
   EXPECT_EQ(logs[0], logs[1]);
 }
 
-// Zero heap allocations on the loop thread once warmed up, for every request kind.
+TickRecord record_for(uint64_t tick) {
+  TickRecord r;
+  r.tick = tick;
+  r.time_s = static_cast<double>(tick) * 1e-3;
+  r.state = tick % 2 == 0 ? ControllerState::kMoving : ControllerState::kIdle;
+  r.active_request_id = static_cast<uint32_t>(tick / 10);
+  r.joint_count = 7;
+  for (size_t i = 0; i < 7; ++i) {
+    r.q[i] = 0.001 * static_cast<double>(tick) + static_cast<double>(i);
+    r.q_cmd[i] = -r.q[i];
+  }
+  r.wakeup_latency_ns = static_cast<int64_t>(tick * 37);
+  r.compute_ns = static_cast<int64_t>(tick * 11);
+  return r;
+}
+
+TEST(AsyncCsvLog, WritesTheSameRowsAsCsvLog) {
+  const std::string sync_file = temp_path("sync.csv");
+  const std::string async_file = temp_path("async.csv");
+  {
+    CsvLog sync(sync_file, 7);
+    AsyncCsvLog async(async_file, 7);
+    async.start();
+    for (uint64_t t = 0; t < 1000; ++t) {
+      sync.on_tick(record_for(t));
+      async.on_tick(record_for(t));
+    }
+    EXPECT_EQ(async.dropped_records(), 0u);
+  }
+  const std::string a = read_file(async_file);
+  EXPECT_EQ(a, read_file(sync_file));
+  EXPECT_EQ(static_cast<size_t>(std::count(a.begin(), a.end(), '\n')), 1001u);
+  EXPECT_NE(a.find(",wakeup_us,compute_us\n"), std::string::npos);
+  EXPECT_NE(a.find(",36.963,10.989\n"), std::string::npos);  // tick 999's timing in us
+}
+
+TEST(AsyncCsvLog, AFullQueueDropsAndCountsInsteadOfWaiting) {
+  const std::string file = temp_path("full.csv");
+  const size_t extra = 7;
+  {
+    AsyncCsvLog log(file, 7);  // not started: nothing drains the queue
+    for (uint64_t t = 0; t < AsyncCsvLog::kCapacity + extra; ++t) log.on_tick(record_for(t));
+    EXPECT_EQ(log.dropped_records(), extra);
+  }
+  const std::string a = read_file(file);
+  EXPECT_EQ(static_cast<size_t>(std::count(a.begin(), a.end(), '\n')), AsyncCsvLog::kCapacity + 1);
+  // The first kCapacity ticks are kept, the last ones dropped.
+  EXPECT_NE(a.find("\n" + std::to_string(AsyncCsvLog::kCapacity - 1) + ","), std::string::npos);
+  EXPECT_EQ(a.find("\n" + std::to_string(AsyncCsvLog::kCapacity) + ","), std::string::npos);
+}
+
+TEST(AsyncCsvLog, DropsReachTheControllerStatus) {
+  const config::DaemonConfig config = shipped_config();
+  ScriptIo io(load_script(kDemo));
+  SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+  SimulatedClock clock;
+  StopFlag stop;
+  AsyncCsvLog log(temp_path("status.csv"), 7);  // not started: from tick kCapacity on, every record drops
+  LoopCounters counters;
+  DaemonOptions options;
+  options.max_ticks = 6000;
+  options.observer = &log;
+  options.counters_out = &counters;
+  run_daemon(config, clock, io, arm, stop, options);
+  EXPECT_EQ(counters.log_records_dropped, 6000u - AsyncCsvLog::kCapacity);
+  // The last status (tick 5980, 50 Hz) counts the drops up to the tick before it.
+  EXPECT_EQ(io.last_status().loop.log_records_dropped, 5979u - AsyncCsvLog::kCapacity + 1);
+}
+
+TEST(Helixd, SteadyClockRunWritesItsLogFromTheLoggingThread) {
+  // Its own DDS domain and topic prefix, so it meets no other test's daemon.
+  const std::string config_file = temp_path("helixd_log.yaml");
+  std::string text = read_file(kSource + "/config/helixd.yaml");
+  text.replace(text.find("robot_model: panda.yaml"), 23, "robot_model: " + kSource + "/config/panda.yaml");
+  text.replace(text.find("domain_id: 0"), 12, "domain_id: 171");
+  text.replace(text.find("topic_prefix: helix"), 19, "topic_prefix: t171log");
+  std::ofstream(config_file) << text;
+  const std::string log = temp_path("steady.csv");
+  const std::string command = "timeout --preserve-status -s INT 2 " + std::string(HELIX_BIN_DIR) + "/helixd --config " + config_file +
+                              " --log " + log + " > " + temp_path("helixd.out") + " 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string out = read_file(temp_path("helixd.out"));
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("rows dropped (logging queue full)"), std::string::npos) << out;
+  const std::string a = read_file(log);
+  EXPECT_EQ(a.rfind("tick,time_s,state,request,q1,", 0), 0u);
+  // About 2 s at 1 kHz (start-up and the DDS participant take some of it): rows 0, 1, 2, ...
+  const size_t rows = static_cast<size_t>(std::count(a.begin(), a.end(), '\n')) - 1;
+  EXPECT_GT(rows, 500u) << out;
+  EXPECT_NE(a.find("\n0,0.000000,idle,0,"), std::string::npos);
+  EXPECT_NE(a.find("\n" + std::to_string(rows / 2) + ","), std::string::npos);
+}
+
+// Zero heap allocations on the loop thread once warmed up, for every request kind; every
+// tick's record also goes through the logging thread's queue when `log` is set.
 class AllocationCount final : public TickObserver {
  public:
   void on_tick(const TickRecord& r) override {
     if (r.tick == start) helix::testing::begin_counting_this_thread();
+    if (log != nullptr) log->on_tick(r);
     if (r.tick == end) allocations = helix::testing::end_counting_this_thread();
   }
+  uint64_t dropped_records() const override { return log != nullptr ? log->dropped_records() : 0; }
   uint64_t start = 0, end = 0;
   long allocations = -1;
+  AsyncCsvLog* log = nullptr;
 };
 
-TEST(Controller, NoAllocationInTheTickAfterWarmUp) {
+uint64_t run_every_kind(AsyncCsvLog* log) {
   const config::DaemonConfig config = shipped_config();
   std::vector<ScriptEntry> script = load_script(kDemo);  // move_joints, move_pose, move_point, stop
   uint32_t id = 100;
@@ -174,6 +274,7 @@ TEST(Controller, NoAllocationInTheTickAfterWarmUp) {
   AllocationCount counter;
   counter.start = 1;  // tick 0 is the warm-up (the first state read)
   counter.end = ticks - 1;
+  counter.log = log;
   DaemonOptions options;
   options.max_ticks = ticks;
   options.observer = &counter;
@@ -183,6 +284,23 @@ TEST(Controller, NoAllocationInTheTickAfterWarmUp) {
   for (const ScriptEntry& e : script) EXPECT_NE(io.final_reply(e.request.id), nullptr) << e.request.id;
   EXPECT_EQ(io.final_reply(id)->reply.kind, ReplyKind::kCompleted);
   EXPECT_EQ(last_reason(io, id), "");  // not "not in fault: nothing to recover"
+  return ticks;
+}
+
+TEST(Controller, NoAllocationInTheTickAfterWarmUp) { run_every_kind(nullptr); }
+
+TEST(Controller, NoAllocationInTheTickWithTheLoggingThread) {
+  const std::string file = temp_path("alloc.csv");
+  uint64_t ticks = 0, dropped = 0;
+  {
+    AsyncCsvLog log(file, 7);
+    log.start();
+    ticks = run_every_kind(&log);
+    dropped = log.dropped_records();
+  }
+  // Simulated time outruns the writer, so rows may drop; every tick is either written or counted.
+  const std::string a = read_file(file);
+  EXPECT_EQ(static_cast<uint64_t>(std::count(a.begin(), a.end(), '\n')), ticks - dropped + 1);
 }
 
 }  // namespace

@@ -1,10 +1,17 @@
 // bench_loop: helixd's controller loop at its configured rate (1 kHz) on the steady clock with
 // the simulated arm, cycling through every request kind, for --seconds (default 60). Prints
 // the wake-up latency (p50, p99, p99.9, max), the compute time per tick for each request kind
-// (p50, p99, max) and the overruns. A plain executable, not a test: timing depends on the machine.
+// (p50, p99, max) and the overruns (compute vs late wake-up, see loop/fixed_rate_loop.hpp).
+// --mode baseline runs the same loop with no work at all (the same FixedRateLoop, so the same
+// clock_nanosleep(TIMER_ABSTIME) sleeps and the same statistics): the jitter the machine has by
+// itself. --mode both runs the baseline, then the loop. --spin-margin-us overrides the config's
+// spin_margin_us. Prints the load average before and after each run. A plain executable, not a
+// test: timing depends on the machine.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <vector>
 
@@ -129,42 +136,97 @@ void print_histogram(const char* name, const LatencyHistogram& h, bool with_p999
   std::printf("   max %8.2f us\n", static_cast<double>(h.max_ns()) * 1e-3);
 }
 
+// The baseline: a tick that does nothing.
+class NoWork final : public LoopTask {
+ public:
+  int update(const TickContext&) override { return 0; }
+};
+
+void print_load(const char* when) {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) std::printf("load average %s: %.2f %.2f %.2f\n", when, load[0], load[1], load[2]);
+}
+
+void print_overruns(const LoopCounters& counters) {
+  std::printf("ticks %llu, overruns %llu (compute %llu, late wake-up %llu; missed deadlines %llu)\n",
+              static_cast<unsigned long long>(counters.ticks), static_cast<unsigned long long>(counters.overruns),
+              static_cast<unsigned long long>(counters.compute_overruns),
+              static_cast<unsigned long long>(counters.late_wake_overruns),
+              static_cast<unsigned long long>(counters.missed_deadlines));
+  std::printf("wake-up latency (wake - deadline):\n");
+  print_histogram("all", counters.wakeup_latency, true);
+}
+
+void run_baseline(const helix::config::DaemonConfig& config, double seconds) {
+  std::printf("baseline: %.0f s at %g Hz, the same loop with no work (spin margin %.0f us)\n", seconds, config.rate_hz,
+              config.spin_margin_us);
+  print_load("before");
+  std::fflush(stdout);
+  const std::string warning = enter_real_time(80);
+  if (!warning.empty()) std::fprintf(stderr, "%s\n", warning.c_str());
+  SteadyClock clock(config.spin_margin_ns());
+  auto loop = std::make_unique<FixedRateLoop>(clock, config.period_ns());
+  NoWork task;
+  loop->run(task, g_stop, static_cast<uint64_t>(seconds * config.rate_hz));
+  print_overruns(loop->counters());
+  print_load("after");
+}
+
+void run_controller_loop(const helix::config::DaemonConfig& config, double seconds) {
+  CyclingIo io(request_cycle());
+  SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+  SteadyClock clock(config.spin_margin_ns());
+  LoopCounters counters;
+  DaemonOptions options;
+  options.max_ticks = static_cast<uint64_t>(seconds * config.rate_hz);
+  options.real_time = true;  // prints the one warning line when not permitted
+  options.counters_out = &counters;
+  std::printf("bench_loop: %.0f s at %g Hz on the steady clock, simulated arm, model %s, tool %s, spin margin %.0f us\n",
+              seconds, config.rate_hz, config.robot.name.c_str(), config.tool.c_str(), config.spin_margin_us);
+  print_load("before");
+  std::fflush(stdout);
+  run_daemon(config, clock, io, arm, g_stop, options);
+  print_overruns(counters);
+  std::printf("compute time per tick, by what the tick did:\n");
+  for (int c = 0; c < kTickCategories; ++c) {
+    print_histogram(category_name(c), counters.compute_by_category[static_cast<size_t>(c)], false);
+  }
+  print_histogram("all", counters.compute, true);
+  std::printf("requests:\n");
+  io.print_outcomes();
+  print_load("after");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_loop: helixd's loop on the steady clock with the simulated arm"};
   std::string config_file = HELIX_DEFAULT_DAEMON_CONFIG;
   double seconds = 60.0;
+  std::string mode = "loop";
+  double spin_margin_us = -1.0;
   app.add_option("--config", config_file, "daemon settings (YAML)")->capture_default_str();
-  app.add_option("--seconds", seconds, "how long to run")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--seconds", seconds, "how long to run (each run, with --mode both)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--mode", mode, "loop: the controller loop; baseline: the same loop with no work; both")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"loop", "baseline", "both"}));
+  app.add_option("--spin-margin-us", spin_margin_us, "override the config's spin_margin_us (0: sleep to the deadline)");
   CLI11_PARSE(app, argc, argv);
   try {
-    const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
-    std::signal(SIGINT, on_signal);
-    CyclingIo io(request_cycle());
-    SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
-    SteadyClock clock;
-    LoopCounters counters;
-    DaemonOptions options;
-    options.max_ticks = static_cast<uint64_t>(seconds * config.rate_hz);
-    options.real_time = true;  // prints the one warning line when not permitted
-    options.counters_out = &counters;
-    std::printf("bench_loop: %.0f s at %g Hz on the steady clock, simulated arm, model %s, tool %s\n", seconds,
-                config.rate_hz, config.robot.name.c_str(), config.tool.c_str());
-    std::fflush(stdout);
-    run_daemon(config, clock, io, arm, g_stop, options);
-    std::printf("ticks %llu, overruns %llu (missed deadlines %llu)\n", static_cast<unsigned long long>(counters.ticks),
-                static_cast<unsigned long long>(counters.overruns),
-                static_cast<unsigned long long>(counters.missed_deadlines));
-    std::printf("wake-up latency (wake - deadline):\n");
-    print_histogram("all", counters.wakeup_latency, true);
-    std::printf("compute time per tick, by what the tick did:\n");
-    for (int c = 0; c < kTickCategories; ++c) {
-      print_histogram(category_name(c), counters.compute_by_category[static_cast<size_t>(c)], false);
+    helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
+    if (spin_margin_us >= 0.0) {
+      if (spin_margin_us > 0.5e6 / config.rate_hz) {
+        std::fprintf(stderr, "bench_loop: --spin-margin-us must be at most half the period\n");
+        return 2;
+      }
+      config.spin_margin_us = spin_margin_us;
     }
-    print_histogram("all", counters.compute, true);
-    std::printf("requests:\n");
-    io.print_outcomes();
+    std::signal(SIGINT, on_signal);
+    if (mode != "loop") run_baseline(config, seconds);
+    if (mode == "both") std::printf("\n");
+    if (mode != "baseline") run_controller_loop(config, seconds);
     return 0;
   } catch (const helix::InputError& e) {
     std::fprintf(stderr, "bench_loop: %s\n", e.what());

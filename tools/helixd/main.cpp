@@ -13,6 +13,7 @@
 #include "controller/request_validation.hpp"
 #include "daemon/daemon.hpp"
 #include "helix/input_error.hpp"
+#include "script/async_csv_log.hpp"
 #include "script/csv_log.hpp"
 #include "script/script.hpp"
 #ifdef HELIX_HAVE_DDS
@@ -73,7 +74,7 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
   return status;
 }
 
-int run_real_time(const helix::config::DaemonConfig& config) {
+int run_real_time(const helix::config::DaemonConfig& config, const std::string& log_file) {
   using namespace helix::runtime;
 #ifdef HELIX_HAVE_DDS
   helix::dds::DdsSettings settings;
@@ -90,17 +91,31 @@ int run_real_time(const helix::config::DaemonConfig& config) {
   } else {
     backend = std::make_unique<helix::dds::DdsArmBackend>(participant, config.joint_count());
   }
-  SteadyClock clock;
+  SteadyClock clock(config.spin_margin_ns());
   DaemonOptions options;
   options.real_time = true;
+  // The loop hands each tick's row to the logging thread; it never writes the file itself.
+  std::unique_ptr<AsyncCsvLog> log;
+  if (!log_file.empty()) {
+    log = std::make_unique<AsyncCsvLog>(log_file, config.joint_count());
+    log->start();
+    options.observer = log.get();
+  }
   std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d, topics %s/...\n", config.rate_hz,
                config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
                settings.domain_id, settings.topic_prefix.c_str());
   const int status = run_daemon(config, clock, io, *backend, g_stop, options);
+  if (log) {
+    const uint64_t dropped = log->dropped_records();
+    log.reset();  // the logging thread writes what is queued
+    std::fprintf(stderr, "helixd: log %s: %llu rows dropped (logging queue full)\n", log_file.c_str(),
+                 static_cast<unsigned long long>(dropped));
+  }
   std::fprintf(stderr, "helixd: stopped%s\n", status != 0 ? " (in fault)" : "");
   return status;
 #else
   (void)config;
+  (void)log_file;
   std::fprintf(stderr, "helixd: built without DDS: only --sim-time runs are possible\n");
   return 2;
 #endif
@@ -119,14 +134,14 @@ int main(int argc, char** argv) {
   app.add_flag("--sim-time", sim_time, "run a script on simulated time, headless and deterministic");
   app.add_option("--script", script_file, "--sim-time: the YAML list of requests");
   app.add_option("--ticks", ticks, "--sim-time: number of ticks to run");
-  app.add_option("--log", log_file, "--sim-time: per-tick CSV log");
+  app.add_option("--log", log_file, "per-tick CSV log (steady clock: written by a logging thread)");
   try {
     app.parse(argc, argv);
     if (sim_time && (script_file.empty() || ticks == 0)) {
       throw CLI::ValidationError("--sim-time", "needs --script FILE and --ticks N");
     }
-    if (!sim_time && (!script_file.empty() || !log_file.empty() || ticks != 0)) {
-      throw CLI::ValidationError("--script/--ticks/--log", "only with --sim-time");
+    if (!sim_time && (!script_file.empty() || ticks != 0)) {
+      throw CLI::ValidationError("--script/--ticks", "only with --sim-time");
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
@@ -134,7 +149,7 @@ int main(int argc, char** argv) {
   try {
     const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
     install_signal_handlers();
-    return sim_time ? run_sim_time(config, script_file, ticks, log_file) : run_real_time(config);
+    return sim_time ? run_sim_time(config, script_file, ticks, log_file) : run_real_time(config, log_file);
   } catch (const helix::InputError& e) {
     std::cerr << "helixd: " << e.what() << "\n";
     return 2;
