@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
-#include <fstream>
 #include <numbers>
 
 #include "helix/input_error.hpp"
+#include "temp_file.hpp"
 
 namespace helix::config {
 namespace {
@@ -16,13 +15,8 @@ namespace {
 const std::string kSource = HELIX_SOURCE_DIR;
 
 std::string write_config(const std::string& name, const std::string& text) {
-  // One folder per process: CTest runs these tests in parallel, each in its own process.
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("helix_daemon_config_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string file = (dir / name).string();
-  std::ofstream(file) << text;
-  return file;
+  static const helix::testing::TempDir dir("helix-daemon-config-test");
+  return dir.write(name, text);
 }
 
 // A minimal valid file; `extra` lines are appended.
