@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +12,7 @@
 #include "runtime_test_support.hpp"
 #include "script/async_csv_log.hpp"
 #include "script/csv_log.hpp"
+#include "temp_file.hpp"
 
 namespace helix::runtime {
 namespace {
@@ -24,11 +23,8 @@ const std::string kSource = HELIX_SOURCE_DIR;
 const std::string kDemo = kSource + "/config/demo-script.yaml";
 
 std::string temp_path(const std::string& name) {
-  // One folder per process: CTest runs these tests in parallel, each in its own process.
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("helix_script_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const helix::testing::TempDir dir("helix-script-test");
+  return dir.file(name);
 }
 
 std::string read_file(const std::string& file) {
