@@ -328,7 +328,7 @@ JointVector<N> Controller<N>::motion_step() {
       upper = upper.cwiseMax(0.0);
       JointVector<N> q_next;
       Reason why{};
-      const PointStepStatus status = point_motion_.step(q, lower, upper, q_next, why);
+      const PointStepStatus status = point_motion_.step(q, dq * dt_, a_dt2, lower, upper, q_next, why);
       if (status == PointStepStatus::kConverged) {
         a.q_goal = q_next;
         a.phase = Phase::kSettling;

@@ -111,6 +111,96 @@ TEST(Controller, CommandsNeverExceedAccelerationLimitsWhenConfigured) {
   EXPECT_EQ(reply_kinds(s.io, 5).back(), ReplyKind::kCompleted);
 }
 
+// The chapter 3 forward reach with its wall (config/demo-script.yaml keeps the axis too).
+MotionRequest forward_reach(uint32_t id, bool keep_axis) {
+  MotionRequest r = simple(id, RequestKind::kMovePoint);
+  r.p_goal = {0.75, 0.0, 0.3};
+  r.keep_axis = keep_axis;
+  r.wall_count = 1;
+  r.walls[0] = {{0, 0, 1}, {0, 0, 0.29}};
+  return r;
+}
+
+// The joint accelerations of the command over the ticks [from, to), rad/s^2 (largest |.|).
+JointVector<7> command_acceleration(const Session& s, uint64_t from, uint64_t to) {
+  const double dt = 1.0 / s.config.rate_hz;
+  JointVector<7> a_max = JointVector<7>::Zero();
+  for (uint64_t t = std::max<uint64_t>(from, 2); t < to; ++t) {
+    for (size_t i = 0; i < 7; ++i) {
+      const double a = (s.at(t).q_cmd[i] - 2 * s.at(t - 1).q_cmd[i] + s.at(t - 2).q_cmd[i]) / (dt * dt);
+      a_max(static_cast<int>(i)) = std::max(a_max(static_cast<int>(i)), std::abs(a));
+    }
+  }
+  return a_max;
+}
+
+// The last tick at which the command moved.
+uint64_t last_moving_tick(const Session& s) {
+  uint64_t last = 0;
+  for (size_t t = 1; t < s.recorder.records.size(); ++t) {
+    if (s.at(t).q_cmd != s.at(t - 1).q_cmd) last = t;
+  }
+  return last;
+}
+
+// move_point used to cruise into the 3 mm tolerance sphere and stop dead: the command's joint
+// acceleration at the end was ~1900 rad/s^2 on panda.yaml (1.9 rad/s to 0 in one tick). Now
+// the approach brakes at the planning acceleration (motion.move_acceleration_rad_s2 without
+// model limits). panda.yaml has no acceleration limit in the enforcer, so what is checked here
+// is the motion generator's own command, untouched.
+TEST(Controller, MovePointDeceleratesIntoItsGoal) {
+  Session s(shipped_config(), {{10, forward_reach(1, true)}}, 9000);
+  s.run();
+  ASSERT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
+  const uint64_t end = last_moving_tick(s);
+  ASSERT_GT(end, 300u);
+  // The 2x covers the straight-line estimate of each joint's remaining travel.
+  const JointVector<7> a_end = command_acceleration(s, end - 200, end + 2);
+  EXPECT_LE(a_end.maxCoeff(), 2.0 * s.config.move_acceleration_rad_s2) << a_end.transpose();
+  // It really slowed down: the last step is at most one tick of the planning acceleration.
+  for (size_t i = 0; i < 7; ++i) {
+    EXPECT_LE(std::abs(s.at(end).q_cmd[i] - s.at(end - 1).q_cmd[i]), s.config.move_acceleration_rad_s2 * 1e-6 * (1 + 1e-9))
+        << "joint " << i;
+  }
+}
+
+// With config/panda-fci.yaml the enforcer's acceleration limits are on: every commanded
+// acceleration, the end of the approach included, stays within them. (Without keep_axis: on
+// the FCI model the keep-axis forward reach still stalls at the wall, a known problem.)
+TEST(Controller, MovePointEndsWithinTheFciAccelerationLimits) {
+  Session s(fci_config(), {{10, forward_reach(1, false)}}, 9000);
+  s.run();
+  ASSERT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
+  expect_limits_held(s);
+  const uint64_t done = s.io.final_reply(1)->tick;
+  const JointLimits<7> l = JointLimits<7>::from_model(make_arm_model<7>(s.config.robot, s.config.tool),
+                                                      s.config.position_margin_rad, 1.0, true, 1.0);
+  const JointVector<7> a_end = command_acceleration(s, done - 200, last_moving_tick(s) + 2);
+  for (int i = 0; i < 7; ++i) EXPECT_LE(a_end(i), (*l.a_max_rad_s2)(i) * (1 + 1e-9)) << "joint " << i;
+}
+
+// The README's helixctl session: move-joints, move-pose (DLS), then move-point 0.35 0 0.5
+// --keep-axis with a wall at z = 0.05. It used to stall 13.9 mm from the goal: the per-tick box
+// lets no joint reverse within a tick, the box-optimal QP step then corrected the axis at the
+// cost of the tip, and the seed's tip-only line search found no alpha. Not a local minimum:
+// the same reach from the same start converges without the box (helix reach --start).
+TEST(Controller, MovePointAfterTheReadmeMovesReachesItsGoal) {
+  MotionRequest pose = simple(2, RequestKind::kMovePose);
+  pose.ik_method = IkMethod::kDls;
+  pose.T_target = {1, 0, 0, 0.4, 0, -1, 0, 0, 0, 0, -1, 0.4, 0, 0, 0, 1};  // --rpy 180 0 0
+  MotionRequest point = simple(3, RequestKind::kMovePoint);
+  point.p_goal = {0.35, 0.0, 0.5};
+  point.keep_axis = true;
+  point.wall_count = 1;
+  point.walls[0] = {{0, 0, 1}, {0, 0, 0.05}};
+  Session s(shipped_config(), {{0, move_joints(1, deg({10, -10, 5, -100, 0, 95, 10}))}, {3000, pose}, {8000, point}},
+            14000);
+  s.run();
+  EXPECT_EQ(reply_kinds(s.io, 2).back(), ReplyKind::kCompleted) << last_reason(s.io, 2);
+  EXPECT_EQ(reply_kinds(s.io, 3).back(), ReplyKind::kCompleted) << last_reason(s.io, 3);
+  expect_limits_held(s);
+}
+
 TEST(Controller, StopDeceleratesThenHolds) {
   Session s(shipped_config(), {{0, move_joints(1, kTargetB, 1.0)}, {300, simple(2, RequestKind::kStop)}}, 2000);
   s.run();

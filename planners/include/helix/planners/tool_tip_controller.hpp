@@ -87,6 +87,12 @@ struct ToolTipSettings {
   double stall_step_rad = 1e-10;            // |alpha dq|_inf below this: stalled
   bool allowed_side_from_start = false;
   Vec3 tool_axis_tool = Vec3::UnitZ();      // z in the tool frame
+  // With keep_axis, backtrack on the QP's own objective |t - p_goal|^2 + eta |R z - R_init z|^2
+  // instead of the tip distance alone (the seed's Algorithm 5). For a caller whose per-step box
+  // is far smaller than the seed's steps (helixd: per-tick velocity and acceleration bounds, a
+  // joint cannot reverse within one tick), the box-optimal step may correct the axis at the
+  // cost of the tip; no alpha then brings the tip closer and the seed's rule stalls.
+  bool line_search_on_objective = false;
 };
 
 template <int MaxWalls>
@@ -243,7 +249,9 @@ class ToolTipController {
     bool accepted = false;
     for (int i = 0; i <= settings_.line_search_steps; ++i) {
       make_candidate(alpha, dq, candidate);
-      const bool closer = !settings_.keep_axis || candidate.distance_to_goal <= state_.distance_to_goal;
+      const bool closer = !settings_.keep_axis ||
+                          (settings_.line_search_on_objective ? objective(candidate) <= objective(state_)
+                                                              : candidate.distance_to_goal <= state_.distance_to_goal);
       const bool inside = candidate.min_wall_distance >= 0.0;
       if (closer && inside) {
         accepted = true;
@@ -307,6 +315,10 @@ class ToolTipController {
     q = q.cwiseMax(model_.q_min_rad).cwiseMin(model_.q_max_rad);
     evaluate(q, c);
     update_wall_distance(c);
+  }
+
+  double objective(const ReachState<N>& s) const {
+    return s.distance_to_goal * s.distance_to_goal + settings_.eta * s.axis_change * s.axis_change;
   }
 
   bool converged(const ReachState<N>& s) const {
