@@ -2,7 +2,6 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <cstdio>
@@ -23,17 +22,6 @@ constexpr int kDriverStateDepth = 8;  // the pump takes them all; only the newes
 
 }  // namespace
 
-class DdsArmBackend::StateListener final : public fdds::DataReaderListener {
- public:
-  explicit StateListener(std::atomic<PumpThread*>& thread) : thread_(thread) {}
-  void on_data_available(fdds::DataReader*) override {
-    if (PumpThread* thread = thread_.load(std::memory_order_acquire)) thread->wake();
-  }
-
- private:
-  std::atomic<PumpThread*>& thread_;
-};
-
 DdsArmBackend::DdsArmBackend(DdsParticipant& participant, int joint_count,
                              double first_state_timeout_s)
     : participant_(participant), joint_count_(joint_count) {
@@ -43,10 +31,9 @@ DdsArmBackend::DdsArmBackend(DdsParticipant& participant, int joint_count,
   }
   command_writer_ = participant_.publisher().create_datawriter(
       &participant_.topic<msg::JointCommandPubSubType>(kDriverCommandLeaf), stream_writer_qos());
-  state_listener_ = std::make_unique<StateListener>(wake_target_);
   state_reader_ = participant_.subscriber().create_datareader(
       &participant_.topic<msg::JointStatePubSubType>(kDriverStateLeaf),
-      stream_reader_qos(kDriverStateDepth), state_listener_.get(),
+      stream_reader_qos(kDriverStateDepth), &state_listener_,
       fdds::StatusMask::data_available());
   if (command_writer_ == nullptr || state_reader_ == nullptr) {
     throw InputError("", 0, "dds", "Fast DDS could not create the driver writer or reader");
@@ -111,7 +98,7 @@ runtime::BackendStatus DdsArmBackend::write_command(const runtime::JointCommandS
 }
 
 void DdsArmBackend::pump() {
-  StampedCommand command;
+  Stamped<runtime::JointCommandSample> command;
   while (command_queue_.pop(command)) {
     to_idl(command.sample, command.stamp_monotonic_ns, command_msg_);
     command_writer_->write(&command_msg_);

@@ -6,18 +6,13 @@
 #pragma once
 
 #include <atomic>
-#include <boost/lockfree/spsc_queue.hpp>
 #include <memory>
 
 #include "backend/arm_backend.hpp"
+#include "dds/bridge_queues.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/pump_thread.hpp"
-
-namespace eprosima::fastdds::dds {
-class DataWriter;
-class DataReader;
-}  // namespace eprosima::fastdds::dds
 
 namespace helix::dds {
 
@@ -47,12 +42,7 @@ class DdsArmBackend final : public runtime::ArmBackend {
 
  private:
   template <typename T>
-  using Queue = boost::lockfree::spsc_queue<T, boost::lockfree::capacity<kQueueCapacity>>;
-  struct StampedCommand {
-    runtime::JointCommandSample sample;
-    uint64_t stamp_monotonic_ns;
-  };
-  class StateListener;
+  using Queue = SpscQueue<T, kQueueCapacity>;
 
   void pump();  // DDS thread
   void wait_for_first_state(double timeout_s);
@@ -60,7 +50,7 @@ class DdsArmBackend final : public runtime::ArmBackend {
   DdsParticipant& participant_;
   int joint_count_;
   Queue<runtime::JointStateSample> state_queue_;
-  Queue<StampedCommand> command_queue_;
+  Queue<Stamped<runtime::JointCommandSample>> command_queue_;
   std::atomic<uint64_t> dropped_{0};
 
   msg::JointState state_msg_;
@@ -68,7 +58,7 @@ class DdsArmBackend final : public runtime::ArmBackend {
   fdds::DataWriter* command_writer_ = nullptr;
   fdds::DataReader* state_reader_ = nullptr;
   std::atomic<PumpThread*> wake_target_{nullptr};
-  std::unique_ptr<StateListener> state_listener_;
+  WakeOnData state_listener_{wake_target_};
   std::unique_ptr<PumpThread> thread_;
 };
 

@@ -52,21 +52,26 @@ bool poll_until(DdsClient::Seconds timeout, const std::function<bool()>& done) {
 
 }  // namespace
 
+const char* to_string(SendStatus status) {
+  switch (status) {
+    case SendStatus::kWritten:
+      return "written";
+    case SendStatus::kQueueFull:
+      return "daemon request queue full";
+    case SendStatus::kFailed:
+      break;
+  }
+  return "Fast DDS could not write the request";
+}
+
 DdsClient::DdsClient(DdsParticipant& participant, int state_depth) : participant_(participant) {
-  request_writer_ = participant_.publisher().create_datawriter(
-      &participant_.topic<msg::MotionRequestPubSubType>("motion_request"), request_writer_qos());
   auto& subscriber = participant_.subscriber();
-  reply_reader_ = subscriber.create_datareader(
-      &participant_.topic<msg::MotionReplyPubSubType>("motion_reply"), reply_reader_qos());
   status_reader_ = subscriber.create_datareader(
-      &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"),
-      stream_reader_qos());
-  state_reader_ = subscriber.create_datareader(
-      &participant_.topic<msg::JointStatePubSubType>("joint_state"),
-      stream_reader_qos(state_depth));
-  if (request_writer_ == nullptr || reply_reader_ == nullptr || status_reader_ == nullptr ||
-      state_reader_ == nullptr) {
-    throw InputError("", 0, "dds", "Fast DDS could not create the client's writer or readers");
+      &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"), stream_reader_qos());
+  state_reader_ = subscriber.create_datareader(&participant_.topic<msg::JointStatePubSubType>("joint_state"),
+                                               stream_reader_qos(state_depth));
+  if (status_reader_ == nullptr || state_reader_ == nullptr) {
+    throw InputError("", 0, "dds", "Fast DDS could not create the client's stream readers");
   }
 }
 
@@ -74,11 +79,23 @@ DdsClient::~DdsClient() {
   auto& subscriber = participant_.subscriber();
   subscriber.delete_datareader(state_reader_);
   subscriber.delete_datareader(status_reader_);
-  subscriber.delete_datareader(reply_reader_);
-  participant_.publisher().delete_datawriter(request_writer_);
+  if (reply_reader_ != nullptr) subscriber.delete_datareader(reply_reader_);
+  if (request_writer_ != nullptr) participant_.publisher().delete_datawriter(request_writer_);
+}
+
+void DdsClient::open_request_endpoints() {
+  if (request_writer_ != nullptr) return;
+  request_writer_ = participant_.publisher().create_datawriter(
+      &participant_.topic<msg::MotionRequestPubSubType>("motion_request"), request_writer_qos());
+  reply_reader_ = participant_.subscriber().create_datareader(
+      &participant_.topic<msg::MotionReplyPubSubType>("motion_reply"), reply_reader_qos());
+  if (request_writer_ == nullptr || reply_reader_ == nullptr) {
+    throw InputError("", 0, "dds", "Fast DDS could not create the client's request writer or reply reader");
+  }
 }
 
 bool DdsClient::wait_for_daemon(Seconds timeout) {
+  open_request_endpoints();
   return poll_until(timeout, [this] {
     fdds::PublicationMatchedStatus pub;
     fdds::SubscriptionMatchedStatus sub;
@@ -98,26 +115,33 @@ bool DdsClient::wait_for_streams(Seconds timeout) {
   });
 }
 
-bool DdsClient::send(const runtime::MotionRequest& request) {
+SendStatus DdsClient::send(const runtime::MotionRequest& request) {
+  open_request_endpoints();
   to_idl(request, request_msg_);
-  return request_writer_->write(&request_msg_);
+  const ReturnCode_t code = request_writer_->write(&request_msg_, fdds::HANDLE_NIL);
+  if (code == ReturnCode_t::RETCODE_OK) return SendStatus::kWritten;
+  // A KEEP_ALL history still full after max_blocking_time: TIMEOUT, or OUT_OF_RESOURCES
+  // depending on the Fast DDS version (the bridge test pins down which one 2.9.1 gives).
+  if (code == ReturnCode_t::RETCODE_TIMEOUT || code == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
+    return SendStatus::kQueueFull;
+  }
+  return SendStatus::kFailed;
 }
 
 bool DdsClient::next_reply(runtime::MotionReply& reply, Seconds timeout) {
+  if (reply_reader_ == nullptr) return false;  // nothing sent, nothing to answer
   if (!take_valid(reply_reader_, reply_msg_, timeout)) return false;
   from_idl(reply_msg_, reply);
   return true;
 }
 
-bool DdsClient::next_status(runtime::ControllerStatus& status, BridgeCounters& counters,
-                            Seconds timeout) {
+bool DdsClient::next_status(runtime::ControllerStatus& status, BridgeCounters& counters, Seconds timeout) {
   if (!take_valid(status_reader_, status_msg_, timeout)) return false;
   from_idl(status_msg_, status, counters);
   return true;
 }
 
-bool DdsClient::next_state(runtime::JointStateSample& state, uint64_t& stamp_monotonic_ns,
-                           Seconds timeout) {
+bool DdsClient::next_state(runtime::JointStateSample& state, uint64_t& stamp_monotonic_ns, Seconds timeout) {
   if (!take_valid(state_reader_, state_msg_, timeout)) return false;
   stamp_monotonic_ns = state_msg_.stamp_monotonic_ns();
   return from_idl(state_msg_, state);

@@ -9,12 +9,16 @@
 #include "dds/conversions.hpp"
 #include "dds/dds_participant.hpp"
 
-namespace eprosima::fastdds::dds {
-class DataWriter;
-class DataReader;
-}  // namespace eprosima::fastdds::dds
-
 namespace helix::dds {
+
+// What became of a request handed to send().
+enum class SendStatus {
+  kWritten,    // in Fast DDS's reliable history: the daemon will take it (or the link is gone)
+  kQueueFull,  // flow control: the daemon has not acknowledged this client's last
+               // kRequestWriterHistory requests within the writer's blocking time
+  kFailed,     // any other Fast DDS error
+};
+const char* to_string(SendStatus status);
 
 class DdsClient {
  public:
@@ -31,14 +35,19 @@ class DdsClient {
   // True once some controller_status / joint_state writer is matched.
   bool wait_for_streams(Seconds timeout);
 
-  bool send(const runtime::MotionRequest& request);
-  // The next reply of any request id; false on timeout.
+  SendStatus send(const runtime::MotionRequest& request);
+  // The next reply of any request id (every client's replies arrive here; a client that falls
+  // kReplyReaderHistory behind loses the oldest); false on timeout.
   bool next_reply(runtime::MotionReply& reply, Seconds timeout);
   bool next_status(runtime::ControllerStatus& status, BridgeCounters& counters, Seconds timeout);
   bool next_state(runtime::JointStateSample& state, uint64_t& stamp_monotonic_ns,
                   Seconds timeout);
 
  private:
+  // The request writer and reply reader exist from the first wait_for_daemon() or send() on,
+  // so a client that only watches status or state never holds replies it does not read.
+  void open_request_endpoints();
+
   DdsParticipant& participant_;
   msg::MotionRequest request_msg_;
   msg::MotionReply reply_msg_;

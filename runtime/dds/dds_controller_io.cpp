@@ -2,7 +2,6 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/qos.hpp"
@@ -21,6 +20,9 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 // The DDS thread also wakes on its own this often, so nothing waits long for a missed wake.
 constexpr std::chrono::microseconds kPumpPeriod{2000};
+// Requests taken per pump. Each may cost a reliable write (its rejection); 32 of them take well
+// under a tick, in which the loop hands over at most a few replies (the reply queue holds 256).
+constexpr int kRequestsPerPump = 32;
 
 template <typename T>
 T* checked(T* entity, const std::string& what) {
@@ -30,19 +32,9 @@ T* checked(T* entity, const std::string& what) {
 
 }  // namespace
 
-// Wakes the DDS thread when requests arrive (called on a Fast DDS receive thread).
-class DdsControllerIo::RequestListener final : public fdds::DataReaderListener {
- public:
-  explicit RequestListener(std::atomic<PumpThread*>& thread) : thread_(thread) {}
-  void on_data_available(fdds::DataReader*) override {
-    if (PumpThread* thread = thread_.load(std::memory_order_acquire)) thread->wake();
-  }
-
- private:
-  std::atomic<PumpThread*>& thread_;
-};
-
 DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(participant) {
+  set_reason(queue_full_, "busy, request queue full (capacity " +
+                              std::to_string(kRequestQueueCapacity) + ")");
   auto& publisher = participant_.publisher();
   state_writer_ = checked(
       publisher.create_datawriter(&participant_.topic<msg::JointStatePubSubType>("joint_state"),
@@ -61,10 +53,9 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(par
       publisher.create_datawriter(&participant_.topic<msg::MotionReplyPubSubType>("motion_reply"),
                                   reply_writer_qos()),
       "the motion_reply writer");
-  request_listener_ = std::make_unique<RequestListener>(wake_target_);
   request_reader_ = checked(participant_.subscriber().create_datareader(
                                 &participant_.topic<msg::MotionRequestPubSubType>("motion_request"),
-                                request_reader_qos(), request_listener_.get(),
+                                request_reader_qos(), &request_listener_,
                                 fdds::StatusMask::data_available()),
                             "the motion_request reader");
   thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
@@ -111,17 +102,22 @@ void DdsControllerIo::publish_status(const runtime::ControllerStatus& status) {
   thread_->wake();
 }
 
+void DdsControllerIo::write_reply(const runtime::MotionReply& reply) {
+  to_idl(reply, reply_msg_);
+  // KEEP_LAST: never blocks; a failure (Fast DDS out of resources) counts as a dropped sample.
+  if (!reply_writer_->write(&reply_msg_)) dropped_.fetch_add(1, std::memory_order_relaxed);
+}
+
 void DdsControllerIo::reject(uint32_t request_id, const Reason& reason) {
   rejected_.fetch_add(1, std::memory_order_relaxed);
   MotionReply reply;
   reply.request_id = request_id;
   reply.kind = ReplyKind::kRejected;
   reply.reason = reason;
-  to_idl(reply, reply_msg_);
-  reply_writer_->write(&reply_msg_);
+  write_reply(reply);
 }
 
-void DdsControllerIo::pump() {
+void DdsControllerIo::forward_loop_samples() {
   Stamped<runtime::JointStateSample> state;
   while (state_queue_.pop(state)) {
     to_idl(state.sample, state.stamp_monotonic_ns, state_msg_);
@@ -134,30 +130,41 @@ void DdsControllerIo::pump() {
   }
   runtime::ControllerStatus status;
   while (status_queue_.pop(status)) {
-    to_idl(status, {dropped_samples(), rejected_requests()}, status_msg_);
+    fdds::SampleRejectedStatus refused;
+    if (request_reader_->get_sample_rejected_status(refused) == ReturnCode_t::RETCODE_OK) {
+      lost_.store(static_cast<uint64_t>(refused.total_count), std::memory_order_relaxed);
+    }
+    to_idl(status, {dropped_samples(), rejected_requests(), lost_requests()}, status_msg_);
     status_writer_->write(&status_msg_);
   }
   runtime::MotionReply reply;
-  while (reply_queue_.pop(reply)) {
-    to_idl(reply, reply_msg_);
-    reply_writer_->write(&reply_msg_);
-  }
+  while (reply_queue_.pop(reply)) write_reply(reply);
+}
+
+bool DdsControllerIo::take_requests(int at_most) {
   fdds::SampleInfo info;
-  while (request_reader_->take_next_sample(&request_msg_, &info) == ReturnCode_t::RETCODE_OK) {
+  for (int taken = 0; taken < at_most; ++taken) {
+    if (request_reader_->take_next_sample(&request_msg_, &info) != ReturnCode_t::RETCODE_OK) {
+      return false;
+    }
     if (!info.valid_data) continue;
     runtime::MotionRequest request;
     Reason why{};
     if (!from_idl(request_msg_, request, why)) {
       reject(request_msg_.id(), why);
-      continue;
-    }
-    if (!request_queue_.push(request)) {
-      Reason full{};
-      set_reason(full, "request queue full (" + std::to_string(kRequestQueueCapacity) +
-                           " requests waiting for the loop)");
-      reject(request.id, full);
+    } else if (!request_queue_.push(request)) {
+      reject(request.id, queue_full_);
     }
   }
+  return true;
+}
+
+void DdsControllerIo::pump() {
+  // The loop's replies and samples first, then a bounded batch of requests: a backlog of
+  // thousands of requests (each rejection a reliable write) must not keep the loop's queues
+  // undrained long enough to overflow them. More requests waiting: pump again at once.
+  forward_loop_samples();
+  if (take_requests(kRequestsPerPump)) thread_->wake();
 }
 
 }  // namespace helix::dds

@@ -3,26 +3,24 @@
 // the loop try-pushes its samples (a full queue drops the sample and counts it) and try-pops
 // requests; the DDS thread writes the samples to Fast DDS and feeds the request queue from
 // the motion_request reader. Requests arriving faster than the loop takes them are rejected
-// by the DDS thread ("request queue full"), so a flood never reaches the loop.
+// by the DDS thread ("busy, request queue full (capacity 16)"), so a flood never reaches the
+// loop; the DDS thread takes them in small batches between forwarding the loop's replies, so a
+// flood never starves those either. Every request taken gets its first reply either from here
+// (rejected, with the reason) or from the controller (accepted, or rejected with the reason).
 //
 // Topics, under the participant's prefix: joint_state, joint_command (every tick),
 // controller_status, motion_reply (written here); motion_request (read here).
 #pragma once
 
 #include <atomic>
-#include <boost/lockfree/spsc_queue.hpp>
 #include <cstdint>
 #include <memory>
 
 #include "controller/controller_io.hpp"
+#include "dds/bridge_queues.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/pump_thread.hpp"
-
-namespace eprosima::fastdds::dds {
-class DataWriter;
-class DataReader;
-}  // namespace eprosima::fastdds::dds
 
 namespace helix::dds {
 
@@ -50,20 +48,20 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Any thread.
   uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
   uint64_t rejected_requests() const { return rejected_.load(std::memory_order_relaxed); }
+  uint64_t lost_requests() const { return lost_.load(std::memory_order_relaxed); }
 
  private:
-  template <typename Sample>
-  struct Stamped {
-    Sample sample;
-    uint64_t stamp_monotonic_ns;
-  };
   template <typename T, size_t N>
-  using Queue = boost::lockfree::spsc_queue<T, boost::lockfree::capacity<N>>;
+  using Queue = SpscQueue<T, N>;
 
-  class RequestListener;
-
-  void pump();  // DDS thread
+  // DDS thread.
+  void pump();
+  void forward_loop_samples();
+  // Takes up to at_most requests into the loop's queue, rejecting what does not fit; true if
+  // it took that many (more may be waiting).
+  bool take_requests(int at_most);
   void reject(uint32_t request_id, const Reason& reason);
+  void write_reply(const runtime::MotionReply& reply);
 
   DdsParticipant& participant_;
   Queue<Stamped<runtime::JointStateSample>, kStreamQueueCapacity> state_queue_;
@@ -73,6 +71,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   Queue<runtime::MotionRequest, kRequestQueueCapacity> request_queue_;
   std::atomic<uint64_t> dropped_{0};
   std::atomic<uint64_t> rejected_{0};
+  std::atomic<uint64_t> lost_{0};
 
   // DDS thread only: preallocated wire samples.
   msg::JointState state_msg_;
@@ -80,6 +79,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   msg::ControllerStatus status_msg_;
   msg::MotionReply reply_msg_;
   msg::MotionRequest request_msg_;
+  Reason queue_full_{};  // the rejection of a request the loop's queue has no room for
 
   fdds::DataWriter* state_writer_ = nullptr;
   fdds::DataWriter* command_writer_ = nullptr;
@@ -87,7 +87,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   fdds::DataWriter* reply_writer_ = nullptr;
   fdds::DataReader* request_reader_ = nullptr;
   std::atomic<PumpThread*> wake_target_{nullptr};  // what the reader's listener wakes
-  std::unique_ptr<RequestListener> request_listener_;
+  WakeOnData request_listener_{wake_target_};
   std::unique_ptr<PumpThread> thread_;  // last: started when everything else exists
 };
 

@@ -1,97 +1,107 @@
 #include "dds/qos.hpp"
 
+#include <algorithm>
+#include <type_traits>
+
 namespace helix::dds {
 
 namespace {
 
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::MemoryManagementPolicy_t;
 using eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
 using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 
-constexpr int kRequestHistory = 1024;  // per client writer: it blocks beyond that
-constexpr int kRequestReaderHistory = 16 * kRequestHistory;  // many clients' worth
+// Fast DDS 2.9.1 loses, for good, a sample a KEEP_ALL reader refused because its history was
+// full (tests/runtime/dds_bridge_test.cpp shows it; the reader counts it as sample-rejected):
+// the daemon's pump takes requests as they come, and this history is deep enough that a flood
+// fills it only if the pump stalls for seconds. helixd reports any such loss (lost_requests).
+constexpr int kRequestReaderHistory = 16 * kRequestWriterHistory;
 // A reliable writer repairs losses (and frees its history) only after a heartbeat; Fast DDS's
 // default period of 3 s stalls a client for seconds when a reader's history was full.
-const eprosima::fastrtps::Duration_t kHeartbeatPeriod{0, 20000000};
+const Duration_t kHeartbeatPeriod{0, 20000000};
+// How long write() may block on a full KEEP_ALL history before it fails.
+const Duration_t kRequestBlockingTime{1, 0};  // a client: helixctl reports the failure
+// Fast DDS's default for samples allocated up front; never above the history's bound.
+constexpr int kAllocatedSamples = 100;
+
+// The shape every helix endpoint shares: reliability, durability and a history bounded by
+// `samples` (the KEEP_LAST depth, or the KEEP_ALL max_samples), one instance (the types have
+// no key), no data sharing; a reliable writer's heartbeat and blocking time.
+struct Shape {
+  fdds::ReliabilityQosPolicyKind reliability;
+  fdds::DurabilityQosPolicyKind durability;
+  fdds::HistoryQosPolicyKind history;
+  int samples;
+  MemoryManagementPolicy_t memory;
+  Duration_t max_blocking_time{};  // writers, RELIABLE only
+};
+
+template <typename Qos>
+Qos make_qos(Qos qos, const Shape& shape) {
+  qos.reliability().kind = shape.reliability;
+  qos.durability().kind = shape.durability;
+  qos.history().kind = shape.history;
+  qos.history().depth = shape.samples;
+  qos.resource_limits().max_samples = shape.samples;
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = shape.samples;
+  qos.resource_limits().allocated_samples = std::min(shape.samples, kAllocatedSamples);
+  qos.endpoint().history_memory_policy = shape.memory;
+  qos.data_sharing().off();
+  if constexpr (std::is_same_v<Qos, fdds::DataWriterQos>) {
+    if (shape.reliability == fdds::RELIABLE_RELIABILITY_QOS) {
+      qos.reliability().max_blocking_time = shape.max_blocking_time;
+      qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+    }
+  }
+  return qos;
+}
+
+Shape stream_shape(int depth) {
+  return {fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+          depth, PREALLOCATED_MEMORY_MODE};  // bounded types
+}
+
+Shape request_shape(int samples) {
+  return {fdds::RELIABLE_RELIABILITY_QOS,
+          fdds::VOLATILE_DURABILITY_QOS,
+          fdds::KEEP_ALL_HISTORY_QOS,
+          samples,
+          PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
+          kRequestBlockingTime};
+}
+
+// KEEP_LAST, not KEEP_ALL: a KEEP_ALL writer would block the daemon's DDS thread (and so the
+// loop's replies to everyone) on the slowest client, and a full KEEP_ALL reader loses what it
+// refuses anyway. With these depths a client loses a reply only if it falls thousands behind.
+Shape reply_shape(int samples) {
+  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+          samples, PREALLOCATED_WITH_REALLOC_MEMORY_MODE};  // the reason is a string
+}
 
 }  // namespace
 
-fdds::DataWriterQos stream_writer_qos() {
-  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  qos.endpoint().history_memory_policy = PREALLOCATED_MEMORY_MODE;  // bounded types
-  qos.data_sharing().off();
-  return qos;
-}
+fdds::DataWriterQos stream_writer_qos() { return make_qos(fdds::DATAWRITER_QOS_DEFAULT, stream_shape(1)); }
 
 fdds::DataReaderQos stream_reader_qos(int depth) {
-  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = depth;
-  qos.endpoint().history_memory_policy = PREALLOCATED_MEMORY_MODE;
-  qos.data_sharing().off();
-  return qos;
+  return make_qos(fdds::DATAREADER_QOS_DEFAULT, stream_shape(depth));
 }
 
 fdds::DataWriterQos request_writer_qos() {
-  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.reliability().max_blocking_time = {1, 0};
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
-  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-  qos.resource_limits().max_samples = kRequestHistory;
-  qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kRequestHistory;
-  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos.data_sharing().off();
-  return qos;
+  return make_qos(fdds::DATAWRITER_QOS_DEFAULT, request_shape(kRequestWriterHistory));
 }
 
 fdds::DataReaderQos request_reader_qos() {
-  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-  qos.resource_limits().max_samples = kRequestReaderHistory;
-  qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kRequestReaderHistory;
-  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos.data_sharing().off();
-  return qos;
+  return make_qos(fdds::DATAREADER_QOS_DEFAULT, request_shape(kRequestReaderHistory));
 }
 
 fdds::DataWriterQos reply_writer_qos() {
-  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kReplyHistoryDepth;
-  qos.resource_limits().max_samples = kReplyHistoryDepth;
-  qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kReplyHistoryDepth;
-  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
-  qos.data_sharing().off();
-  return qos;
+  return make_qos(fdds::DATAWRITER_QOS_DEFAULT, reply_shape(kReplyHistoryDepth));
 }
 
 fdds::DataReaderQos reply_reader_qos() {
-  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kReplyHistoryDepth;
-  qos.resource_limits().max_samples = kReplyHistoryDepth;
-  qos.resource_limits().max_instances = 1;
-  qos.resource_limits().max_samples_per_instance = kReplyHistoryDepth;
-  qos.endpoint().history_memory_policy = PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos.data_sharing().off();
-  return qos;
+  return make_qos(fdds::DATAREADER_QOS_DEFAULT, reply_shape(kReplyReaderHistory));
 }
 
 }  // namespace helix::dds

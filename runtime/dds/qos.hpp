@@ -1,7 +1,10 @@
 // The QoS of every helix topic, in one place so helixd and its clients always match:
-// per-tick streams (joint_state, joint_command) and controller_status BEST_EFFORT / KEEP_LAST,
-// motion requests and replies RELIABLE. Data sharing is off so all traffic is the profile's
-// UDP on 127.0.0.1 (one transport to reason about and to check).
+// per-tick streams (joint_state, joint_command) and controller_status BEST_EFFORT / KEEP_LAST;
+// motion requests RELIABLE / KEEP_ALL with bounded histories, so a request is never
+// overwritten unread and a client that outruns the daemon blocks (at most its
+// max_blocking_time) and then gets an error; motion replies RELIABLE / KEEP_LAST with deep
+// histories, so the daemon never waits for a slow client. Data sharing is off so all traffic
+// is the profile's UDP on 127.0.0.1 (one transport to reason about and to check).
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -11,9 +14,15 @@ namespace helix::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// Replies the daemon keeps for readers that match late (helixctl may send its request before
-// the daemon's reply writer has discovered helixctl's reader).
-inline constexpr int kReplyHistoryDepth = 1024;
+// Requests one client may have written that the daemon has not yet acknowledged; a write
+// beyond that blocks for kRequestBlockingTime, then fails (DdsClient: kQueueFull).
+inline constexpr int kRequestWriterHistory = 1024;
+// Replies the daemon keeps: for readers that match late (helixctl may send its request before
+// the daemon's reply writer has discovered helixctl's reader) and until every reader has them.
+inline constexpr int kReplyHistoryDepth = 4096;
+// A client's unread replies (every client's replies arrive at every client that sent a
+// request); twice the daemon's history, so a late-matching reader keeps all of it.
+inline constexpr int kReplyReaderHistory = 2 * kReplyHistoryDepth;
 
 // joint_state, joint_command, controller_status: the newest sample is the only one that matters.
 fdds::DataWriterQos stream_writer_qos();
@@ -21,12 +30,12 @@ fdds::DataWriterQos stream_writer_qos();
 fdds::DataReaderQos stream_reader_qos(int depth = 1);
 
 // motion_request: reliable, every sample kept until the daemon has taken it (flow control
-// slows a flooding client down instead of dropping its requests silently).
+// slows a flooding client down and then fails its write instead of dropping its requests).
 fdds::DataWriterQos request_writer_qos();
 fdds::DataReaderQos request_reader_qos();
 
 // motion_reply: reliable and transient-local, so a client that matched late still gets its
-// reply.
+// reply; KEEP_LAST kReplyHistoryDepth / kReplyReaderHistory.
 fdds::DataWriterQos reply_writer_qos();
 fdds::DataReaderQos reply_reader_qos();
 

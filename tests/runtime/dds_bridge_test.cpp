@@ -3,6 +3,8 @@
 // own rejections (bad input, a full request queue), and no allocation on the loop thread.
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
 #include <time.h>
@@ -27,6 +29,7 @@
 #include "dds/qos.hpp"
 #include "dds_test_support.hpp"
 #include "helix/input_error.hpp"
+#include "helix/msg/MotionReplyPubSubTypes.h"
 #include "helix/msg/MotionRequestPubSubTypes.h"
 
 namespace helix::dds {
@@ -39,6 +42,7 @@ using eprosima::fastrtps::rtps::Locator_t;
 using runtime::MotionReply;
 using runtime::MotionRequest;
 using Seconds = DdsClient::Seconds;
+using eprosima::fastrtps::types::ReturnCode_t;
 
 // Remembers what another participant announced about itself in discovery.
 class DiscoveryRecorder : public fdds::DomainParticipantListener {
@@ -272,7 +276,7 @@ TEST(DdsControllerIo, RequestReplyAndStreamsReachAClient) {
   DdsClient client(client_side, 64);
   ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
 
-  ASSERT_TRUE(client.send(move_joints_request(41)));
+  ASSERT_EQ(client.send(move_joints_request(41)), SendStatus::kWritten);
   const auto replies = replies_for(client, 41, 2, Seconds(10));
   ASSERT_EQ(replies.size(), 2u);
   EXPECT_EQ(replies[0].kind, runtime::ReplyKind::kAccepted);
@@ -370,7 +374,9 @@ TEST(DdsControllerIo, AFloodBeyondTheQueueBoundIsRejectedNotQueued) {
   ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));
 
   constexpr uint32_t kSent = 200;
-  for (uint32_t id = 1; id <= kSent; ++id) ASSERT_TRUE(client.send(move_joints_request(id)));
+  for (uint32_t id = 1; id <= kSent; ++id) {
+    ASSERT_EQ(client.send(move_joints_request(id)), SendStatus::kWritten);
+  }
   std::set<uint32_t> rejected;
   MotionReply reply;
   const auto deadline = std::chrono::steady_clock::now() + Seconds(20);
@@ -378,7 +384,7 @@ TEST(DdsControllerIo, AFloodBeyondTheQueueBoundIsRejectedNotQueued) {
          std::chrono::steady_clock::now() < deadline) {
     if (!client.next_reply(reply, Seconds(0.1))) continue;
     ASSERT_EQ(reply.kind, runtime::ReplyKind::kRejected);
-    EXPECT_NE(reason_text(reply.reason).find("request queue full"), std::string::npos);
+    EXPECT_EQ(reason_text(reply.reason), "busy, request queue full (capacity 16)");
     rejected.insert(reply.request_id);
   }
   EXPECT_EQ(rejected.size(), kSent - DdsControllerIo::kRequestQueueCapacity);
@@ -399,6 +405,69 @@ TEST(DdsControllerIo, AFloodBeyondTheQueueBoundIsRejectedNotQueued) {
   EXPECT_EQ(accepted.size(), DdsControllerIo::kRequestQueueCapacity);
   EXPECT_EQ(loop.requests_taken(), DdsControllerIo::kRequestQueueCapacity);
   EXPECT_EQ(io.rejected_requests(), kSent - DdsControllerIo::kRequestQueueCapacity);
+}
+
+// A daemon whose request reader is stalled: it holds 8 requests and refuses the rest. The
+// client's KEEP_ALL writer keeps what was not acknowledged; once kRequestWriterHistory wait,
+// the next write blocks for its max_blocking_time and fails as kQueueFull, which the client
+// sees. What the reader refused is lost for good in Fast DDS 2.9.1 (not repaired once the
+// reader has room again; 30 s were tried) and shows only in the reader's sample-rejected
+// status: this is why the daemon's request history must never fill, and why helixd counts
+// such losses (lost_requests). Asserted without relying on that version's choice: every
+// request written was either taken, in order, or counted as rejected.
+TEST(DdsClient, AWriteTheDaemonCannotTakeFailsAsQueueFullAndRefusalsAreCounted) {
+  const DdsSettings settings = dds_test_settings(157, "t157");
+  DdsParticipant daemon_side(settings, "stalled-daemon");
+  constexpr int kStalledHistory = 8;
+  fdds::DataReaderQos qos = request_reader_qos();
+  qos.resource_limits().max_samples = kStalledHistory;
+  qos.resource_limits().max_samples_per_instance = kStalledHistory;
+  qos.resource_limits().allocated_samples = kStalledHistory;
+  fdds::DataReader* stalled = daemon_side.subscriber().create_datareader(
+      &daemon_side.topic<msg::MotionRequestPubSubType>("motion_request"), qos);
+  fdds::DataWriter* replies = daemon_side.publisher().create_datawriter(
+      &daemon_side.topic<msg::MotionReplyPubSubType>("motion_reply"), reply_writer_qos());
+  ASSERT_NE(stalled, nullptr);
+  ASSERT_NE(replies, nullptr);
+  DdsParticipant client_side(settings, "client");
+  DdsClient client(client_side);
+  ASSERT_TRUE(client.wait_for_daemon(kDiscoveryTimeout));  // both ways matched
+
+  uint32_t written = 0;
+  SendStatus last = SendStatus::kWritten;
+  while (last == SendStatus::kWritten && written <= 2 * kRequestWriterHistory) {
+    last = client.send(move_joints_request(written + 1));
+    if (last == SendStatus::kWritten) ++written;
+  }
+  EXPECT_EQ(last, SendStatus::kQueueFull);
+  EXPECT_STREQ(to_string(last), "daemon request queue full");
+  // What the reader acknowledged left the writer's history; the rest fills it exactly.
+  EXPECT_GE(written, static_cast<uint32_t>(kRequestWriterHistory));
+  EXPECT_LE(written, static_cast<uint32_t>(kRequestWriterHistory + kStalledHistory));
+
+  msg::MotionRequest request;
+  fdds::SampleInfo info;
+  uint32_t taken = 0;
+  uint32_t out_of_order = 0;
+  fdds::SampleRejectedStatus refused;
+  const auto deadline = std::chrono::steady_clock::now() + Seconds(3);
+  while (std::chrono::steady_clock::now() < deadline) {
+    while (stalled->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++taken;
+      if (request.id() != taken) ++out_of_order;
+    }
+    ASSERT_EQ(stalled->get_sample_rejected_status(refused), ReturnCode_t::RETCODE_OK);
+    if (taken + static_cast<uint32_t>(refused.total_count) >= written) break;
+    stalled->wait_for_unread_message({0, 50000000});
+  }
+  std::printf("stalled reader: %u written, %u taken, %d refused (lost)\n", written, taken,
+              refused.total_count);
+  EXPECT_GE(taken, static_cast<uint32_t>(kStalledHistory));
+  EXPECT_EQ(taken + static_cast<uint32_t>(refused.total_count), written);
+  EXPECT_EQ(out_of_order, 0u);
+  daemon_side.publisher().delete_datawriter(replies);
+  daemon_side.subscriber().delete_datareader(stalled);
 }
 
 // The loop thread's side of the bridge allocates nothing once running, while a client

@@ -248,7 +248,7 @@ TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
   request.kind = runtime::RequestKind::kMovePose;
   request.ik_method = static_cast<runtime::IkMethod>(42);
   request.T_target = {1, 0, 0, 0.4, 0, 1, 0, 0, 0, 0, 1, 0.4, 0, 0, 0, 1};
-  ASSERT_TRUE(client.send(request));
+  ASSERT_EQ(client.send(request), SendStatus::kWritten);
   MotionReply reply;
   bool answered = false;
   const auto deadline = std::chrono::steady_clock::now() + Seconds(20);
@@ -305,16 +305,29 @@ TEST(HelixdOverDds, JointStateSequenceNumbersAreConsecutiveOverTenSeconds) {
   EXPECT_EQ(last - first + 1, received + lost);
 }
 
-// Two clients send requests at 10 kHz each for 2 s (bounded: 20000 each). Every answer is
-// accepted (the request went through the 16-deep request queue) or rejected with a reason
-// (mostly "request queue full"); the bridge did reject (the flood was bounded, not queued);
-// the loop keeps its rate: at most 5% of the ticks during the test overrun (printed; the
-// loaded 2-core machine of this build showed 26..74 of ~13000-33000); helixd survives and
-// serves a move afterwards.
-// Not asserted: that every request is answered. Under this flood Fast DDS 2.9.1 delivered
-// only ~60% of the requests the clients wrote (reliable, KEEP_ALL, write() returned OK) to
-// the daemon's reader, and ~10% of the rejections were overwritten in the KEEP_LAST 1024
-// reply history before the flooding clients read them. The test prints the counts.
+// What one flooding client saw: per request, how its write ended and the replies it got.
+struct FloodClient {
+  std::unique_ptr<DdsParticipant> participant;
+  std::unique_ptr<DdsClient> client;
+  uint32_t base = 0;                      // request ids base + 1 .. base + count
+  std::vector<SendStatus> sent;           // by index id - base - 1
+  std::vector<int> first_replies;         // accepted or rejected replies, by index
+  std::vector<int> later_replies;         // completed or failed, by index
+  uint32_t accepted = 0;
+  uint32_t rejected = 0;
+  uint32_t rejected_busy = 0;             // "busy, request queue full (capacity 16)"
+  uint32_t empty_reasons = 0;
+  std::atomic<bool> writing{true};
+};
+
+// Two clients each write 2000 requests at 10 kHz (every 100 us on absolute deadlines; the
+// writes block when flow control holds them, so the rate is an upper bound). Every 8th is a
+// move_joints with a NaN the controller rejects, the rest are holds. Asserted: every write
+// returned either OK or an error the client saw (SendStatus); every request written got exactly
+// one first reply (accepted, or rejected with a non-empty reason) within 20 s of the last write,
+// so none is missing; the loop kept ticking (at least half the ticks its rate gives over the
+// flood: the count and the overruns are printed, not asserted as timing); the bridge rejected
+// with "busy" when its 16-deep queue was full; helixd survives and serves a move afterwards.
 TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   Daemon daemon(163, "t163");
   ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
@@ -322,102 +335,144 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   DdsClient observer(observer_side);
   runtime::ControllerStatus before;
   runtime::ControllerStatus after;
+  BridgeCounters counters_before;
   BridgeCounters counters;
-  ASSERT_TRUE(observer.next_status(before, counters, Seconds(20)));
 
   constexpr int kClients = 2;
-  constexpr uint32_t kPerClient = 20000;
-  struct ClientRun {
-    std::unique_ptr<DdsParticipant> participant;
-    std::unique_ptr<DdsClient> client;
-    uint32_t sent = 0;          // requests written (write() succeeded)
-    uint32_t attempted = 0;
-    std::vector<bool> written;  // by index id - base - 1
-    std::map<uint32_t, MotionReply> first_reply;  // by id, this client's only
-  };
-  std::vector<ClientRun> clients(kClients);
+  constexpr uint32_t kPerClient = 2000;
+  constexpr auto kReplyBound = std::chrono::seconds(20);  // after the client's last write
+  std::array<FloodClient, kClients> clients;
   for (int c = 0; c < kClients; ++c) {
-    clients[c].participant =
+    FloodClient& fc = clients[c];
+    fc.participant =
         std::make_unique<DdsParticipant>(daemon.settings(), "flood-" + std::to_string(c));
-    clients[c].client = std::make_unique<DdsClient>(*clients[c].participant);
-    ASSERT_TRUE(clients[c].client->wait_for_daemon(kDiscoveryTimeout));
+    fc.client = std::make_unique<DdsClient>(*fc.participant);
+    fc.base = static_cast<uint32_t>(c + 1) << 24;
+    fc.sent.assign(kPerClient, SendStatus::kFailed);
+    fc.first_replies.assign(kPerClient, 0);
+    fc.later_replies.assign(kPerClient, 0);
+    ASSERT_TRUE(fc.client->wait_for_daemon(kDiscoveryTimeout));
   }
-  std::atomic<bool> sending{true};
+  ASSERT_TRUE(observer.next_status(before, counters_before, Seconds(20)));
+  const auto flood_start = std::chrono::steady_clock::now();
   std::vector<std::thread> threads;
-  for (int c = 0; c < kClients; ++c) {
-    threads.emplace_back([&, c] {  // sender: 10 kHz on absolute deadlines, 2 s at most
-      const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
-      MotionRequest request;
-      request.kind = runtime::RequestKind::kHold;
+  for (FloodClient& fc : clients) {
+    threads.emplace_back([&fc] {  // writer
+      MotionRequest hold;
+      hold.kind = runtime::RequestKind::kHold;
+      MotionRequest bad;
+      bad.kind = runtime::RequestKind::kMoveJoints;
+      bad.joint_count = 7;
+      bad.q_target.fill(0.0);
+      bad.q_target[3] = std::numeric_limits<double>::quiet_NaN();
       auto next = std::chrono::steady_clock::now();
-      const auto end = next + std::chrono::seconds(2);
-      clients[c].written.assign(kPerClient, false);
-      for (uint32_t i = 1; i <= kPerClient && std::chrono::steady_clock::now() < end; ++i) {
-        request.id = base + i;
-        clients[c].attempted = i;
-        if (clients[c].client->send(request)) {  // false: flow control held it > 1 s
-          clients[c].written[i - 1] = true;
-          ++clients[c].sent;
-        }
+      for (uint32_t i = 0; i < kPerClient; ++i) {
+        MotionRequest& request = i % 8 == 7 ? bad : hold;
+        request.id = fc.base + i + 1;
+        fc.sent[i] = fc.client->send(request);
         next += std::chrono::microseconds(100);
         std::this_thread::sleep_until(next);
       }
+      fc.writing.store(false);
     });
-    threads.emplace_back([&, c] {  // reply reader, until 5 s without a reply after the flood
-      const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
+    threads.emplace_back([&fc, kReplyBound] {  // reply reader
       MotionReply reply;
-      auto quiet_since = std::chrono::steady_clock::now();
-      while (sending.load() || std::chrono::steady_clock::now() - quiet_since < Seconds(5)) {
-        if (!clients[c].client->next_reply(reply, Seconds(0.05))) continue;
-        if ((reply.request_id & 0xff000000u) != base) continue;
-        clients[c].first_reply.emplace(reply.request_id, reply);
-        if (!sending.load() && clients[c].first_reply.size() >= clients[c].sent) break;
-        quiet_since = std::chrono::steady_clock::now();
+      uint32_t answered = 0;
+      std::chrono::steady_clock::time_point deadline{};
+      while (true) {
+        if (!fc.writing.load()) {
+          if (deadline == std::chrono::steady_clock::time_point{}) {
+            deadline = std::chrono::steady_clock::now() + kReplyBound;
+          }
+          uint32_t written = 0;
+          for (SendStatus s : fc.sent) written += s == SendStatus::kWritten ? 1 : 0;
+          if (answered >= written || std::chrono::steady_clock::now() > deadline) break;
+        }
+        if (!fc.client->next_reply(reply, Seconds(0.05))) continue;
+        const uint32_t index = reply.request_id - fc.base - 1;
+        if (reply.request_id <= fc.base || index >= kPerClient) continue;  // the other's
+        if (reply.kind == ReplyKind::kAccepted || reply.kind == ReplyKind::kRejected) {
+          if (fc.first_replies[index]++ == 0) ++answered;
+          if (reply.kind == ReplyKind::kAccepted) {
+            ++fc.accepted;
+          } else {
+            ++fc.rejected;
+            const std::string reason = reason_text(reply.reason);
+            if (reason.empty()) ++fc.empty_reasons;
+            if (reason.find("busy, request queue full (capacity 16)") != std::string::npos) {
+              ++fc.rejected_busy;
+            }
+          }
+        } else {
+          ++fc.later_replies[index];
+        }
       }
     });
   }
-  threads[0].join();
-  threads[2].join();
-  sending.store(false);
-  threads[1].join();
-  threads[3].join();
+  for (std::thread& t : threads) t.join();
+  const double flood_s =
+      Seconds(std::chrono::steady_clock::now() - flood_start).count();
   ASSERT_TRUE(observer.next_status(after, counters, Seconds(20)));
 
+  uint32_t total_missing = 0;
   for (int c = 0; c < kClients; ++c) {
-    uint32_t accepted = 0;
-    uint32_t rejected = 0;
-    uint32_t unanswered = 0;
-    const uint32_t base = static_cast<uint32_t>(c + 1) << 24;
-    for (uint32_t i = 1; i <= clients[c].attempted; ++i) {
-      if (!clients[c].written[i - 1]) continue;
-      auto it = clients[c].first_reply.find(base + i);
-      if (it == clients[c].first_reply.end()) {
-        ++unanswered;
-        continue;
-      }
-      const MotionReply& reply = it->second;
-      if (reply.kind == ReplyKind::kRejected) {
-        ++rejected;
-        EXPECT_FALSE(reason_text(reply.reason).empty());
-      } else {
-        ++accepted;  // accepted or already completed (hold completes at once)
+    const FloodClient& fc = clients[c];
+    uint32_t written = 0;
+    uint32_t queue_full = 0;
+    uint32_t failed = 0;
+    uint32_t missing = 0;
+    uint32_t duplicated = 0;
+    uint32_t answered_unwritten = 0;
+    uint32_t completed = 0;
+    for (uint32_t i = 0; i < kPerClient; ++i) {
+      completed += static_cast<uint32_t>(fc.later_replies[i]);
+      switch (fc.sent[i]) {
+        case SendStatus::kWritten:
+          ++written;
+          if (fc.first_replies[i] == 0) ++missing;
+          if (fc.first_replies[i] > 1) ++duplicated;
+          break;
+        case SendStatus::kQueueFull:
+          ++queue_full;
+          if (fc.first_replies[i] != 0) ++answered_unwritten;
+          break;
+        case SendStatus::kFailed:
+          ++failed;
+          if (fc.first_replies[i] != 0) ++answered_unwritten;
+          break;
       }
     }
     std::printf(
-        "flood client %d: %u attempted in 2 s, %u written, %u accepted, %u rejected, %u "
-        "unanswered\n",
-        c, clients[c].attempted, clients[c].sent, accepted, rejected, unanswered);
-    EXPECT_GT(clients[c].sent, 1000u);
-    EXPECT_GT(accepted + rejected, 1000u);  // the daemon kept answering through the flood
-    EXPECT_GT(rejected, 0u);
+        "flood client %d: %u sent, %u written OK, %u write errors (%u daemon request queue "
+        "full, %u other); replies: %u accepted, %u rejected (%u busy, queue full), %u "
+        "completed/failed; %u missing, %u duplicated\n",
+        c, kPerClient, written, queue_full + failed, queue_full, failed, fc.accepted,
+        fc.rejected, fc.rejected_busy, completed, missing, duplicated);
+    EXPECT_EQ(written + queue_full + failed, kPerClient);
+    EXPECT_EQ(failed, 0u);  // a full queue is the only error a flood may cause
+    EXPECT_GT(written, 0u);
+    EXPECT_EQ(missing, 0u) << "client " << c << ": written requests without a reply";
+    EXPECT_EQ(duplicated, 0u);
+    EXPECT_EQ(answered_unwritten, 0u);  // a failed write never reaches the daemon
+    EXPECT_EQ(fc.empty_reasons, 0u);
+    EXPECT_EQ(fc.accepted + fc.rejected, written);
+    total_missing += missing;
   }
   const uint64_t ticks = after.loop.ticks - before.loop.ticks;
   const uint64_t overruns = after.loop.overruns - before.loop.overruns;
-  std::printf("loop during the flood: %llu ticks, %llu overruns; bridge rejected %llu\n",
-              static_cast<unsigned long long>(ticks), static_cast<unsigned long long>(overruns),
-              static_cast<unsigned long long>(counters.rejected_requests));
-  EXPECT_LE(overruns * 20, ticks);
-  EXPECT_GT(counters.rejected_requests, 0u);
+  const double expected_ticks = flood_s * 1000.0;  // config/helixd.yaml: rate_hz 1000
+  std::printf(
+      "loop during the flood (%.2f s): %llu ticks (%.0f at 1 kHz), %llu overruns; bridge "
+      "rejected %llu, dropped %llu samples, lost %llu requests; %u replies missing\n",
+      flood_s, static_cast<unsigned long long>(ticks), expected_ticks,
+      static_cast<unsigned long long>(overruns),
+      static_cast<unsigned long long>(counters.rejected_requests - counters_before.rejected_requests),
+      static_cast<unsigned long long>(counters.dropped_samples - counters_before.dropped_samples),
+      static_cast<unsigned long long>(counters.lost_requests - counters_before.lost_requests),
+      total_missing);
+  EXPECT_GT(static_cast<double>(ticks), 0.5 * expected_ticks);
+  EXPECT_GT(counters.rejected_requests, counters_before.rejected_requests);  // bounded queue
+  EXPECT_EQ(counters.lost_requests, counters_before.lost_requests);  // the reader never filled
   EXPECT_TRUE(daemon.running());
   const CommandResult r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output;

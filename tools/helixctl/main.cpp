@@ -162,8 +162,9 @@ int send_request(RequestKind kind, const Options& o) {
   DdsClient client(participant);
   const Seconds timeout(o.timeout_s);
   if (!client.wait_for_daemon(timeout)) return fail_no_daemon(o);
-  if (!client.send(request)) {
-    std::cerr << "helixctl: could not send the request\n";
+  if (const helix::dds::SendStatus sent = client.send(request);
+      sent != helix::dds::SendStatus::kWritten) {
+    std::cerr << "helixctl: could not send the request: " << helix::dds::to_string(sent) << "\n";
     return kExitNoDaemon;
   }
   const bool tty = isatty(STDOUT_FILENO) != 0;
@@ -260,9 +261,10 @@ int show_status(const Options& o) {
               s.loop.wakeup_latency_p99_us, s.loop.wakeup_latency_max_us);
   std::printf("compute us p50 %.1f p99 %.1f max %.1f\n", s.loop.compute_p50_us,
               s.loop.compute_p99_us, s.loop.compute_max_us);
-  std::printf("dds dropped samples %llu rejected requests %llu\n",
+  std::printf("dds dropped samples %llu rejected requests %llu lost requests %llu\n",
               static_cast<unsigned long long>(counters.dropped_samples),
-              static_cast<unsigned long long>(counters.rejected_requests));
+              static_cast<unsigned long long>(counters.rejected_requests),
+              static_cast<unsigned long long>(counters.lost_requests));
   return 0;
 }
 
