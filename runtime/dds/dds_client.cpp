@@ -135,6 +135,14 @@ bool DdsClient::next_reply(runtime::MotionReply& reply, Seconds timeout) {
   return true;
 }
 
+int DdsClient::replies_lost() const {
+  fdds::SampleLostStatus lost;
+  if (reply_reader_ == nullptr || reply_reader_->get_sample_lost_status(lost) != ReturnCode_t::RETCODE_OK) {
+    return 0;
+  }
+  return lost.total_count;
+}
+
 bool DdsClient::next_status(runtime::ControllerStatus& status, BridgeCounters& counters, Seconds timeout) {
   if (!take_valid(status_reader_, status_msg_, timeout)) return false;
   from_idl(status_msg_, status, counters);

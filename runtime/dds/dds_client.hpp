@@ -39,6 +39,9 @@ class DdsClient {
   // The next reply of any request id (every client's replies arrive here; a client that falls
   // kReplyReaderHistory behind loses the oldest); false on timeout.
   bool next_reply(runtime::MotionReply& reply, Seconds timeout);
+  // Replies Fast DDS knows this client will never get (the daemon's reply history dropped them
+  // before this client acknowledged them: it fell that far behind).
+  int replies_lost() const;
   bool next_status(runtime::ControllerStatus& status, BridgeCounters& counters, Seconds timeout);
   bool next_state(runtime::JointStateSample& state, uint64_t& stamp_monotonic_ns,
                   Seconds timeout);

@@ -18,8 +18,10 @@ namespace fdds = eprosima::fastdds::dds;
 // beyond that blocks for kRequestBlockingTime, then fails (DdsClient: kQueueFull).
 inline constexpr int kRequestWriterHistory = 1024;
 // Replies the daemon keeps: for readers that match late (helixctl may send its request before
-// the daemon's reply writer has discovered helixctl's reader) and until every reader has them.
-inline constexpr int kReplyHistoryDepth = 4096;
+// the daemon's reply writer has discovered helixctl's reader) and for readers that lag. 4096
+// lost replies to a CPU-starved client under a sustained flood (2 x 20000 requests) on the
+// loaded 2-core build machine; 16384 (a few MB) did not in the runs that followed.
+inline constexpr int kReplyHistoryDepth = 16384;
 // A client's unread replies (every client's replies arrive at every client that sent a
 // request); twice the daemon's history, so a late-matching reader keeps all of it.
 inline constexpr int kReplyReaderHistory = 2 * kReplyHistoryDepth;

@@ -445,9 +445,9 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
     std::printf(
         "flood client %d: %u sent, %u written OK, %u write errors (%u daemon request queue "
         "full, %u other); replies: %u accepted, %u rejected (%u busy, queue full), %u "
-        "completed/failed; %u missing, %u duplicated\n",
+        "completed/failed; %u missing, %u duplicated; Fast DDS reports %d replies lost\n",
         c, kPerClient, written, queue_full + failed, queue_full, failed, fc.accepted,
-        fc.rejected, fc.rejected_busy, completed, missing, duplicated);
+        fc.rejected, fc.rejected_busy, completed, missing, duplicated, fc.client->replies_lost());
     EXPECT_EQ(written + queue_full + failed, kPerClient);
     EXPECT_EQ(failed, 0u);  // a full queue is the only error a flood may cause
     EXPECT_GT(written, 0u);
