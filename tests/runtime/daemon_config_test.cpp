@@ -41,6 +41,7 @@ TEST(DaemonConfig, ShippedFileLoads) {
   const DaemonConfig c = load_daemon_config(kSource + "/config/helixd.yaml");
   EXPECT_EQ(c.rate_hz, 1000.0);
   EXPECT_EQ(c.period_ns(), 1'000'000);
+  EXPECT_EQ(c.spin_margin_ns(), 50'000);
   EXPECT_EQ(c.joint_count(), 7);
   EXPECT_EQ(c.tool, "cylinder");
   EXPECT_EQ(c.backend, BackendKind::kSimulated);

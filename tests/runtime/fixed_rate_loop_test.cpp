@@ -95,5 +95,50 @@ TEST(SteadyClock, SleepsToAnAbsoluteDeadline) {
   EXPECT_GE(clock.now_ns(), before);
 }
 
+TEST(SteadyClock, WithASpinMarginItStillNeverWakesEarly) {
+  SteadyClock clock(200'000);  // sleeps to 200 us before, then spins
+  EXPECT_EQ(clock.spin_margin_ns(), 200'000);
+  for (int i = 0; i < 5; ++i) {
+    const int64_t deadline = clock.now_ns() + 1'000'000;
+    clock.sleep_until_ns(deadline);
+    EXPECT_GE(clock.now_ns(), deadline);
+  }
+  const int64_t before = clock.now_ns();
+  clock.sleep_until_ns(before - 1'000'000);  // past: at once, no spin
+  EXPECT_GE(clock.now_ns(), before);
+}
+
+// Overruns are told apart: a tick whose compute alone is longer than the period, and a tick
+// that woke late (here: the simulated clock jumps while the loop sleeps) and ran past the next deadline.
+TEST(FixedRateLoop, OverrunsAreSplitIntoComputeAndLateWakeUp) {
+  class JumpyClock final : public Clock {
+   public:
+    int64_t now_ns() override { return now_; }
+    void sleep_until_ns(int64_t deadline_ns) override {
+      if (deadline_ns > now_) now_ = deadline_ns;
+      if (++sleeps == 3) now_ += 1'500'000;  // the third wake-up is 1.5 periods late
+    }
+    int64_t now_ = 0;
+    int sleeps = 0;
+  } clock;
+  class Task final : public LoopTask {
+   public:
+    explicit Task(JumpyClock& c) : clock_(c) {}
+    int update(const TickContext& c) override {
+      if (c.tick == 5) clock_.now_ += 1'200'000;  // computes 1.2 periods
+      else clock_.now_ += 10'000;
+      return 0;
+    }
+    JumpyClock& clock_;
+  } task(clock);
+  FixedRateLoop loop(clock, kPeriod);
+  StopFlag stop;
+  loop.run(task, stop, 10);
+  EXPECT_EQ(loop.counters().overruns, 2u);
+  EXPECT_EQ(loop.counters().late_wake_overruns, 1u);
+  EXPECT_EQ(loop.counters().compute_overruns, 1u);
+  EXPECT_EQ(loop.counters().wakeup_latency.max_ns(), 1'500'000);
+}
+
 }  // namespace
 }  // namespace helix::runtime
