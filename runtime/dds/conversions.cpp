@@ -79,7 +79,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   loop.compute_max_us(in.loop.compute_max_us);
   out.dropped_samples(counters.dropped_samples);
   out.rejected_requests(counters.rejected_requests);
-  out.lost_requests(counters.lost_requests);
+  out.refused_requests(counters.refused_requests);
 }
 
 void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters) {
@@ -103,7 +103,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   out.loop.compute_max_us = loop.compute_max_us();
   counters.dropped_samples = in.dropped_samples();
   counters.rejected_requests = in.rejected_requests();
-  counters.lost_requests = in.lost_requests();
+  counters.refused_requests = in.refused_requests();
 }
 
 void to_idl(const MotionReply& in, msg::MotionReply& out) {

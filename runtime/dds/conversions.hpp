@@ -37,7 +37,7 @@ bool from_idl(const msg::JointCommand& in, JointCommandSample& out);
 struct BridgeCounters {
   uint64_t dropped_samples = 0;
   uint64_t rejected_requests = 0;
-  uint64_t lost_requests = 0;  // refused by Fast DDS: the request reader's history was full
+  uint64_t refused_requests = 0;  // by Fast DDS: the request reader's history was full
 };
 void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
             msg::ControllerStatus& out);

@@ -132,9 +132,9 @@ void DdsControllerIo::forward_loop_samples() {
   while (status_queue_.pop(status)) {
     fdds::SampleRejectedStatus refused;
     if (request_reader_->get_sample_rejected_status(refused) == ReturnCode_t::RETCODE_OK) {
-      lost_.store(static_cast<uint64_t>(refused.total_count), std::memory_order_relaxed);
+      refused_.store(static_cast<uint64_t>(refused.total_count), std::memory_order_relaxed);
     }
-    to_idl(status, {dropped_samples(), rejected_requests(), lost_requests()}, status_msg_);
+    to_idl(status, {dropped_samples(), rejected_requests(), refused_requests()}, status_msg_);
     status_writer_->write(&status_msg_);
   }
   runtime::MotionReply reply;

@@ -48,7 +48,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Any thread.
   uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
   uint64_t rejected_requests() const { return rejected_.load(std::memory_order_relaxed); }
-  uint64_t lost_requests() const { return lost_.load(std::memory_order_relaxed); }
+  uint64_t refused_requests() const { return refused_.load(std::memory_order_relaxed); }
 
  private:
   template <typename T, size_t N>
@@ -71,7 +71,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   Queue<runtime::MotionRequest, kRequestQueueCapacity> request_queue_;
   std::atomic<uint64_t> dropped_{0};
   std::atomic<uint64_t> rejected_{0};
-  std::atomic<uint64_t> lost_{0};
+  std::atomic<uint64_t> refused_{0};
 
   // DDS thread only: preallocated wire samples.
   msg::JointState state_msg_;

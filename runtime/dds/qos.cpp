@@ -12,10 +12,10 @@ using eprosima::fastrtps::rtps::MemoryManagementPolicy_t;
 using eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
 using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 
-// Fast DDS 2.9.1 loses, for good, a sample a KEEP_ALL reader refused because its history was
-// full (tests/runtime/dds_bridge_test.cpp shows it; the reader counts it as sample-rejected):
-// the daemon's pump takes requests as they come, and this history is deep enough that a flood
-// fills it only if the pump stalls for seconds. helixd reports any such loss (lost_requests).
+// A sample a full KEEP_ALL reader refused is up to the writer's repair: under a sustained flood
+// Fast DDS 2.9.1 delivered such requests later, but to a stalled reader it never did
+// (tests/runtime/dds_bridge_test.cpp). So this history is deep enough that only a pump stalled
+// for seconds fills it, and helixd reports each refusal (refused_requests in the status).
 constexpr int kRequestReaderHistory = 16 * kRequestWriterHistory;
 // A reliable writer repairs losses (and frees its history) only after a heartbeat; Fast DDS's
 // default period of 3 s stalls a client for seconds when a reader's history was full.

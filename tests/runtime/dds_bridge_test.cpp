@@ -410,11 +410,11 @@ TEST(DdsControllerIo, AFloodBeyondTheQueueBoundIsRejectedNotQueued) {
 // A daemon whose request reader is stalled: it holds 8 requests and refuses the rest. The
 // client's KEEP_ALL writer keeps what was not acknowledged; once kRequestWriterHistory wait,
 // the next write blocks for its max_blocking_time and fails as kQueueFull, which the client
-// sees. What the reader refused is lost for good in Fast DDS 2.9.1 (not repaired once the
-// reader has room again; 30 s were tried) and shows only in the reader's sample-rejected
-// status: this is why the daemon's request history must never fill, and why helixd counts
-// such losses (lost_requests). Asserted without relying on that version's choice: every
-// request written was either taken, in order, or counted as rejected.
+// sees. What the reader refused shows in its sample-rejected status (helixd reports it as
+// refused_requests); here Fast DDS 2.9.1 did not deliver those requests later even once the
+// reader had room (30 s were tried), which is why the daemon's request history must never
+// fill. Asserted without relying on that choice: every request written was taken, in order,
+// or counted as refused.
 TEST(DdsClient, AWriteTheDaemonCannotTakeFailsAsQueueFullAndRefusalsAreCounted) {
   const DdsSettings settings = dds_test_settings(157, "t157");
   DdsParticipant daemon_side(settings, "stalled-daemon");
@@ -461,10 +461,11 @@ TEST(DdsClient, AWriteTheDaemonCannotTakeFailsAsQueueFullAndRefusalsAreCounted) 
     if (taken + static_cast<uint32_t>(refused.total_count) >= written) break;
     stalled->wait_for_unread_message({0, 50000000});
   }
-  std::printf("stalled reader: %u written, %u taken, %d refused (lost)\n", written, taken,
+  std::printf("stalled reader: %u written, %u taken, %d refused\n", written, taken,
               refused.total_count);
   EXPECT_GE(taken, static_cast<uint32_t>(kStalledHistory));
-  EXPECT_EQ(taken + static_cast<uint32_t>(refused.total_count), written);
+  EXPECT_GE(taken + static_cast<uint32_t>(refused.total_count), written);
+  EXPECT_LE(taken, written);
   EXPECT_EQ(out_of_order, 0u);
   daemon_side.publisher().delete_datawriter(replies);
   daemon_side.subscriber().delete_datareader(stalled);

@@ -463,18 +463,23 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   const double expected_ticks = flood_s * 1000.0;  // config/helixd.yaml: rate_hz 1000
   std::printf(
       "loop during the flood (%.2f s): %llu ticks (%.0f at 1 kHz), %llu overruns; bridge "
-      "rejected %llu, dropped %llu samples, lost %llu requests; %u replies missing\n",
+      "rejected %llu, dropped %llu samples, refused %llu requests; %u replies missing\n",
       flood_s, static_cast<unsigned long long>(ticks), expected_ticks,
       static_cast<unsigned long long>(overruns),
       static_cast<unsigned long long>(counters.rejected_requests - counters_before.rejected_requests),
       static_cast<unsigned long long>(counters.dropped_samples - counters_before.dropped_samples),
-      static_cast<unsigned long long>(counters.lost_requests - counters_before.lost_requests),
+      static_cast<unsigned long long>(counters.refused_requests - counters_before.refused_requests),
       total_missing);
   EXPECT_GT(static_cast<double>(ticks), 0.5 * expected_ticks);
   EXPECT_GT(counters.rejected_requests, counters_before.rejected_requests);  // bounded queue
-  EXPECT_EQ(counters.lost_requests, counters_before.lost_requests);  // the reader never filled
+  EXPECT_EQ(counters.refused_requests, counters_before.refused_requests);  // the reader never filled
   EXPECT_TRUE(daemon.running());
+  // A new helixctl matches late: the daemon's transient-local reply history (the flood's
+  // replies) reaches it before its own reply does. Printed: how long that makes it take.
+  const auto ctl_start = std::chrono::steady_clock::now();
   const CommandResult r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
+  std::printf("helixctl move-joints after the flood: %.2f s\n",
+              Seconds(std::chrono::steady_clock::now() - ctl_start).count());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }

@@ -261,10 +261,10 @@ int show_status(const Options& o) {
               s.loop.wakeup_latency_p99_us, s.loop.wakeup_latency_max_us);
   std::printf("compute us p50 %.1f p99 %.1f max %.1f\n", s.loop.compute_p50_us,
               s.loop.compute_p99_us, s.loop.compute_max_us);
-  std::printf("dds dropped samples %llu rejected requests %llu lost requests %llu\n",
+  std::printf("dds dropped samples %llu rejected requests %llu refused requests %llu\n",
               static_cast<unsigned long long>(counters.dropped_samples),
               static_cast<unsigned long long>(counters.rejected_requests),
-              static_cast<unsigned long long>(counters.lost_requests));
+              static_cast<unsigned long long>(counters.refused_requests));
   return 0;
 }
 
