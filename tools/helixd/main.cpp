@@ -92,8 +92,10 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
     backend = std::make_unique<helix::dds::DdsArmBackend>(participant, config.joint_count());
   }
   SteadyClock clock(config.spin_margin_ns());
+  LoopCounters counters;
   DaemonOptions options;
   options.real_time = true;
+  options.counters_out = &counters;
   // The loop hands each tick's row to the logging thread; it never writes the file itself.
   std::unique_ptr<AsyncCsvLog> log;
   if (!log_file.empty()) {
@@ -111,6 +113,14 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
     std::fprintf(stderr, "helixd: log %s: %llu rows dropped (logging queue full)\n", log_file.c_str(),
                  static_cast<unsigned long long>(dropped));
   }
+  const LoopStatistics stats = counters.statistics();
+  std::fprintf(stderr,
+               "helixd: %llu ticks, %llu overruns (compute %llu, late wake-up %llu); wake-up p50 %.1f us, p99 %.1f us, "
+               "max %.1f us; compute p99 %.1f us, max %.1f us\n",
+               static_cast<unsigned long long>(counters.ticks), static_cast<unsigned long long>(counters.overruns),
+               static_cast<unsigned long long>(counters.compute_overruns),
+               static_cast<unsigned long long>(counters.late_wake_overruns), stats.wakeup_latency_p50_us,
+               stats.wakeup_latency_p99_us, stats.wakeup_latency_max_us, stats.compute_p99_us, stats.compute_max_us);
   std::fprintf(stderr, "helixd: stopped%s\n", status != 0 ? " (in fault)" : "");
   return status;
 #else
