@@ -15,12 +15,34 @@ option(HELIX_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark and 
 option(HELIX_BUILD_DAEMON "Build helixd/helixctl (needs Fast DDS and fastddsgen)" ON)
 option(HELIX_WERROR "Treat warnings as errors" ON)
 option(HELIX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# The kinematics hot path (kinematics/simd_frame.hpp, sincos.hpp) is written for vector
+# registers; without AVX its four-lane columns are emulated and run about 3x slower. Turn this
+# off for binaries that must run on other x86-64 CPUs than the build machine's.
+option(HELIX_NATIVE_ARCH "Compile for the build machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false -Wrestrict/-Wstringop-overflow on inlined std::string concatenation
   # (GCC bug 105329) and -Wmaybe-uninitialized inside Eigen's fixed-size SVD; noise, not findings.
   add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-maybe-uninitialized)
+endif()
+if(HELIX_NATIVE_ARCH)
+  # AVX-512 stays off: with it GCC 12 reports out-of-bounds packet reads inside Eigen 3.4 for
+  # our odd fixed sizes (3, 6, 7) and an uninitialised operand in its intrinsics (GCC bug
+  # 105593). Measured gain from it: the seven sin/cos pairs in 28 instead of 34 ns; not worth
+  # silencing those warnings for. AVX2 and FMA are what the hot path is written for.
+  add_compile_options(-march=native -mno-avx512f)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports Eigen's 256-bit packet loads on 3-vectors as out of bounds, from code
+    # paths Eigen does not take for that size: a known false positive (GCC bug 106247, Eigen
+    # issue 2506), the same planners/ already silences for SSE.
+    add_compile_options(-Wno-array-bounds -Wno-stringop-overread)
+  endif()
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Notes about how vector types are passed between functions built for different ISAs: every
+  # function taking them here is inline, so there is no such boundary.
+  add_compile_options(-Wno-psabi)
 endif()
 if(HELIX_WERROR)
   add_compile_options(-Werror)

@@ -16,15 +16,22 @@ TEST(Jacobian, SpaceEqualsAdjointOfBody) {
   std::mt19937_64 rng(21);
   for (int i = 0; i < test::kRandomConfigurations; ++i) {
     const Q7 q = test::random_configuration(rng, panda());
-    const Mat4 T = fk_space(panda(), q);
+    const Mat4 T = fk_space_poe(panda(), q);
+    // The seed's two recursions, each on its own screws: the identity checks both.
+    ASSERT_LT((jacobian_space_poe(panda(), q) - adjoint(T) * jacobian_body_poe(panda(), q)).cwiseAbs().maxCoeff(), 1e-13);
     const Jacobian<7> J_s = jacobian_space(panda(), q);
     const Jacobian<7> J_b = jacobian_body(panda(), q);
     ASSERT_LT((J_s - adjoint(T) * J_b).cwiseAbs().maxCoeff(), 1e-13);
     Mat4 T2;
     Jacobian<7> J_s2;
     fk_jacobian_space(panda(), q, T2, J_s2);
-    ASSERT_EQ(T2, T);
+    ASSERT_EQ(T2, fk(panda(), q));
     ASSERT_EQ(J_s2, J_s);
+    Mat4 T3;
+    Jacobian<7> J_b3;
+    fk_jacobian_body(panda(), q, T3, J_b3);
+    ASSERT_EQ(T3, T2);
+    ASSERT_EQ(J_b3, J_b);
   }
 }
 
@@ -35,14 +42,14 @@ TEST(Jacobian, ColumnsMatchCentralFiniteDifferences) {
   const double h = 1e-6;
   for (int i = 0; i < test::kRandomConfigurations; ++i) {
     const Q7 q = test::random_configuration(rng, panda());
-    const Mat4 T_inv = inverse_transform(fk_space(panda(), q));
+    const Mat4 T_inv = inverse_transform(fk_space_poe(panda(), q));
     const Jacobian<7> J_s = jacobian_space(panda(), q);
     const Jacobian<7> J_b = jacobian_body(panda(), q);
     for (int j = 0; j < 7; ++j) {
       Q7 qp = q, qm = q;
       qp(j) += h;
       qm(j) -= h;
-      const Mat4 Tp = fk_space(panda(), qp), Tm = fk_space(panda(), qm);
+      const Mat4 Tp = fk_space_poe(panda(), qp), Tm = fk_space_poe(panda(), qm);
       const Twist ds = (log6(compose(Tp, T_inv)) - log6(compose(Tm, T_inv))) / (2 * h);
       const Twist db = (log6(compose(T_inv, Tp)) - log6(compose(T_inv, Tm))) / (2 * h);
       ASSERT_LT((ds - J_s.col(j)).cwiseAbs().maxCoeff(), 1e-8) << "joint " << j;
@@ -56,8 +63,8 @@ TEST(Jacobian, ColumnsMatchCentralFiniteDifferences) {
 TEST(Jacobian, SeedCase4FiniteStep) {
   const Q7 q = degrees(0, -40, 0, -110, 0, 90, 0);
   const Q7 delta = Q7::Constant(std::numbers::pi / 200.0);
-  const Mat4 T = fk_space(panda(), q);
-  const Twist actual = log6(compose(fk_space(panda(), Q7(q + delta)), inverse_transform(T)));
+  const Mat4 T = fk_space_poe(panda(), q);
+  const Twist actual = log6(compose(fk_space_poe(panda(), Q7(q + delta)), inverse_transform(T)));
   const Twist linear = jacobian_space(panda(), q) * delta;
   Twist seed_14, seed_15;
   seed_14 << 0.0106, -0.0154, 0.0185, 0.0175, 0.0172, -0.0009;

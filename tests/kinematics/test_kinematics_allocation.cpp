@@ -27,12 +27,14 @@ TEST(KinematicsAllocation, CoreAllocatesNothing) {
   double sink = 0.0;
   testing::AllocationGuard guard;
   for (const test::Q7& q : qs) {
-    sink += fk_space(model, q)(0, 3) + fk_body(model, q)(1, 3);
+    sink += fk_space_poe(model, q)(0, 3) + fk_body_poe(model, q)(1, 3) + fk(model, q)(2, 3);
+    sink += jacobian_space_poe(model, q)(3, 1) + jacobian_body_poe(model, q)(4, 2);
     const Jacobian<7> J_s = jacobian_space(model, q);
     const Jacobian<7> J_b = jacobian_body(model, q);
     Mat4 T;
     Jacobian<7> J;
     fk_jacobian_space(model, q, T, J);
+    fk_jacobian_body(model, q, T, J);
     const Manipulability m = manipulability(J_s);
     sink += m.full.volume + m.angular.isotropy + manipulability_volume(J_b);
     sink += analyze_singularity(J_s).rank;

@@ -70,7 +70,7 @@ Mat4 case2_seed_print() {
 }
 
 const Q kCase2Theta = make_q(0.01, 0.02, 0.03, -0.1, 0.05, 0.06, 0.07);
-Mat4 case2_target() { return fk_space(panda(), kCase2Theta); }
+Mat4 case2_target() { return fk(panda(), kCase2Theta); }
 
 const Q kCase1Start = make_q(0, -kPi / 2, 0, -kPi / 2, 0, 0, 0);       // as printed
 const Q kCase1StartSeed = make_q(0, kPi / 2, 0, -kPi / 2, 0, 0, 0);    // reproduces its numbers
@@ -79,7 +79,7 @@ const Q kCase2Start = make_q(0, 1, 0, -0.5, 0, 0, 0);
 void expect_pose(const IkResult<7>& r, const Mat4& T_sd, double tolerance = 1e-4) {
   EXPECT_LE(r.position_error_m, tolerance);
   EXPECT_LE(r.orientation_error_rad, tolerance);
-  const Mat4 T = fk_space(panda(), r.q);
+  const Mat4 T = fk(panda(), r.q);
   EXPECT_LE((T - T_sd).cwiseAbs().maxCoeff(), tolerance) << T;
 }
 
@@ -276,13 +276,13 @@ TEST(IkBest, RandomReachableTargetsAllSolvedInsideLimits) {
   IkBest<7> best(panda(), options);
   const Q q_mid = 0.5 * (panda().q_min_rad + panda().q_max_rad);
   for (const Q& q_true : random_configurations(300, 42)) {
-    const Mat4 T_sd = fk_space(panda(), q_true);
+    const Mat4 T_sd = fk(panda(), q_true);
     const IkResult<7> r = best.solve(T_sd, q_mid);
     ASSERT_EQ(r.status, IkStatus::kConverged) << q_true.transpose();
     EXPECT_TRUE(within_limits(panda(), r.q));
     EXPECT_LE(r.position_error_m, 1e-6);
     EXPECT_LE(r.orientation_error_rad, 1e-6);
-    EXPECT_LE((fk_space(panda(), r.q) - T_sd).cwiseAbs().maxCoeff(), 2e-6);
+    EXPECT_LE((fk(panda(), r.q) - T_sd).cwiseAbs().maxCoeff(), 2e-6);
   }
 }
 
@@ -305,7 +305,7 @@ TEST(IkBest, EveryIterateInsideLimitsAndDeterministic) {
   const Q q_mid = 0.5 * (panda().q_min_rad + panda().q_max_rad);
   int qp_solves = 0;
   for (const Q& q_true : random_configurations(50, 7)) {
-    const Mat4 T_sd = fk_space(panda(), q_true);
+    const Mat4 T_sd = fk(panda(), q_true);
     const IkResult<7> first = best.solve(T_sd, q_mid);
     qp_solves += best.qp_solves();
     const IkResult<7> second = best.solve(T_sd, q_mid);

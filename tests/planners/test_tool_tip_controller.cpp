@@ -55,7 +55,7 @@ TEST(ToolTipController, CylinderToolIsTheSeedsM) {
 
 TEST(ToolTipController, SeedWallsAreOnTheStartTipsSide) {
   const ArmModel<7> model = cylinder_model();
-  const Vec3 tip = fk_space(model, q0()).topRightCorner<3, 1>();
+  const Vec3 tip = fk(model, q0()).topRightCorner<3, 1>();
   for (const Case& c : seed_cases()) {
     EXPECT_GT(c.wall.normal.dot(tip - c.wall.point_m), 0.0) << c.name;
     EXPECT_GE(c.wall.normal.dot(c.goal - c.wall.point_m), 0.0) << c.name;

@@ -106,7 +106,7 @@ TEST(JointOrigins, RandomConfigurationsStayOnTheirAxes) {
         ASSERT_NEAR(at_q, (home.col(i) - home.col(i - 1)).norm(), 1e-12);
       }
     }
-    const Mat4 T_sb = fk_space(model, q);
+    const Mat4 T_sb = fk_space_poe(model, q);
     const Mat4 T_7b = compose(inverse_transform(T[6]), T_sb);
     const Mat4 expected = compose(make_transform(Mat3::Identity(), -home.col(6)), model.M_home);
     ASSERT_TRUE(T_7b.isApprox(expected, 1e-12));

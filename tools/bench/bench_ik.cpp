@@ -59,7 +59,7 @@ bool success(const ArmModel<kN>& model, const Mat4& T_sd, const JointVector<kN>&
   if (!q.allFinite() || !within_limits(model, q)) return false;
   double position_error = 0.0;
   double rotation_error = 0.0;
-  pose_errors(fk_space(model, q), T_sd, position_error, rotation_error);
+  pose_errors(fk(model, q), T_sd, position_error, rotation_error);
   return position_error < kSuccessTolerance && rotation_error < kSuccessTolerance;
 }
 
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < kN; ++i) {
       q(i) = std::uniform_real_distribution<double>(model.q_min_rad(i), model.q_max_rad(i))(rng);
     }
-    targets.push_back(fk_space(model, q));
+    targets.push_back(fk(model, q));
   }
   const JointVector<kN> q_mid = 0.5 * (model.q_min_rad + model.q_max_rad);
 
@@ -156,18 +156,18 @@ int main(int argc, char** argv) {
   const KDL::JntArray q_init = bench::to_kdl<kN>(q_mid);
   {
     // The chain must reproduce helix's pose, or the comparison means nothing.
-    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainFkSolverPos_recursive kdl_fk(chain);
     KDL::Frame F;
-    fk.JntToCart(q_init, F);
-    if (!(bench::from_kdl(F) - fk_space(model, q_mid)).isZero(1e-12)) {
+    kdl_fk.JntToCart(q_init, F);
+    if (!(bench::from_kdl(F) - fk(model, q_mid)).isZero(1e-12)) {
       std::fprintf(stderr, "bench_ik: the KDL chain does not reproduce helix's FK\n");
       return 1;
     }
   }
   {
-    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainFkSolverPos_recursive kdl_fk(chain);
     KDL::ChainIkSolverVel_pinv vel(chain);
-    KDL::ChainIkSolverPos_NR_JL solver(chain, q_min, q_max, fk, vel, static_cast<unsigned>(kdl_nr_jl_iterations), 1e-5);
+    KDL::ChainIkSolverPos_NR_JL solver(chain, q_min, q_max, kdl_fk, vel, static_cast<unsigned>(kdl_nr_jl_iterations), 1e-5);
     KDL::JntArray q_out(kN);
     rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, [&](const Mat4& T) {
       solver.CartToJnt(q_init, bench::to_kdl(T), q_out);

@@ -1,5 +1,10 @@
-// FK (space, body) and Jacobians (space, body) for the Panda (config/panda.yaml, flange), and
-// the same on Orocos KDL in the same run, with the ratio KDL/helix printed at the end.
+// FK and Jacobians (space, body) for the Panda (config/panda.yaml, flange), and the same on
+// Orocos KDL in the same run, with the ratio KDL/helix printed at the end.
+//
+// helix is timed twice: the production functions (fk, jacobian_space, jacobian_body: the
+// factored chain with a batched sin/cos) and the seed's PoE recursions written out
+// (fk_space_poe, fk_body_poe, jacobian_space_poe, jacobian_body_poe), which the tests use as
+// the reference.
 //
 // KDL runs on two chains built from the same screw axes (tools/bench/kdl_chain.hpp): the "z"
 // chain (RotZ joints between fixed frames, KDL's usual and fastest form) and the "screw" chain
@@ -63,19 +68,25 @@ bool verify_kdl(const Fixture& f) {
   double worst_pose = 0.0;
   double worst_jacobian = 0.0;
   for (const KDL::Chain* chain : {&f.z_chain, &f.screw_chain}) {
-    KDL::ChainFkSolverPos_recursive fk(*chain);
+    KDL::ChainFkSolverPos_recursive kdl_fk(*chain);
     KDL::ChainJntToJacSolver jac(*chain);
     KDL::Frame F;
     KDL::Jacobian J(kN);
     for (size_t k = 0; k < 100; ++k) {
-      fk.JntToCart(f.q_kdl[k], F);
+      kdl_fk.JntToCart(f.q_kdl[k], F);
       jac.JntToJac(f.q_kdl[k], J);
-      const Mat4 T = fk_space(f.model, f.q[k]);
-      worst_pose = std::max(worst_pose, (bench::from_kdl(F) - T).cwiseAbs().maxCoeff());
+      const Mat4 T = fk_space_poe(f.model, f.q[k]);
+      for (const Mat4& T_helix : {T, fk_body_poe(f.model, f.q[k]), fk(f.model, f.q[k])}) {
+        worst_pose = std::max(worst_pose, (bench::from_kdl(F) - T_helix).cwiseAbs().maxCoeff());
+      }
       const Jacobian<kN> J_s = bench::to_space_jacobian<kN>(J, T.topRightCorner<3, 1>());
-      worst_jacobian = std::max(worst_jacobian, (J_s - jacobian_space(f.model, f.q[k])).cwiseAbs().maxCoeff());
       const Jacobian<kN> J_b = adjoint(inverse_transform(T)) * J_s;
-      worst_jacobian = std::max(worst_jacobian, (J_b - jacobian_body(f.model, f.q[k])).cwiseAbs().maxCoeff());
+      for (const Jacobian<kN>& J_helix : {jacobian_space(f.model, f.q[k]), jacobian_space_poe(f.model, f.q[k])}) {
+        worst_jacobian = std::max(worst_jacobian, (J_s - J_helix).cwiseAbs().maxCoeff());
+      }
+      for (const Jacobian<kN>& J_helix : {jacobian_body(f.model, f.q[k]), jacobian_body_poe(f.model, f.q[k])}) {
+        worst_jacobian = std::max(worst_jacobian, (J_b - J_helix).cwiseAbs().maxCoeff());
+      }
     }
   }
   std::printf("KDL vs helix on 100 configurations, both chains: max |T diff| %.2e, max |J diff| %.2e\n",
@@ -83,46 +94,31 @@ bool verify_kdl(const Fixture& f) {
   return worst_pose <= 1e-12 && worst_jacobian <= 1e-12;
 }
 
-void BM_helix_fk_space(benchmark::State& state) {
+// Every helix function here has the signature f(model, q) -> result.
+template <auto function>
+void helix_call(benchmark::State& state) {
   const Fixture& f = fixture();
   size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(fk_space(f.model, f.q[k]));
+    benchmark::DoNotOptimize(function(f.model, f.q[k]));
     k = (k + 1) % kConfigurations;
   }
 }
-void BM_helix_fk_body(benchmark::State& state) {
-  const Fixture& f = fixture();
-  size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(fk_body(f.model, f.q[k]));
-    k = (k + 1) % kConfigurations;
-  }
-}
-void BM_helix_jacobian_space(benchmark::State& state) {
-  const Fixture& f = fixture();
-  size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(jacobian_space(f.model, f.q[k]));
-    k = (k + 1) % kConfigurations;
-  }
-}
-void BM_helix_jacobian_body(benchmark::State& state) {
-  const Fixture& f = fixture();
-  size_t k = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(jacobian_body(f.model, f.q[k]));
-    k = (k + 1) % kConfigurations;
-  }
-}
+void BM_helix_fk(benchmark::State& state) { helix_call<fk<kN>>(state); }
+void BM_helix_fk_space_poe(benchmark::State& state) { helix_call<fk_space_poe<kN>>(state); }
+void BM_helix_fk_body_poe(benchmark::State& state) { helix_call<fk_body_poe<kN>>(state); }
+void BM_helix_jacobian_space(benchmark::State& state) { helix_call<jacobian_space<kN>>(state); }
+void BM_helix_jacobian_body(benchmark::State& state) { helix_call<jacobian_body<kN>>(state); }
+void BM_helix_jacobian_space_poe(benchmark::State& state) { helix_call<jacobian_space_poe<kN>>(state); }
+void BM_helix_jacobian_body_poe(benchmark::State& state) { helix_call<jacobian_body_poe<kN>>(state); }
 
 void kdl_fk(benchmark::State& state, const KDL::Chain& chain) {
   const Fixture& f = fixture();
-  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainFkSolverPos_recursive kdl_fk(chain);
   KDL::Frame F;
   size_t k = 0;
   for (auto _ : state) {
-    fk.JntToCart(f.q_kdl[k], F);
+    kdl_fk.JntToCart(f.q_kdl[k], F);
     benchmark::DoNotOptimize(F);
     k = (k + 1) % kConfigurations;
   }
@@ -144,10 +140,13 @@ void BM_kdl_fk_screw_chain(benchmark::State& state) { kdl_fk(state, fixture().sc
 void BM_kdl_jacobian_z_chain(benchmark::State& state) { kdl_jacobian(state, fixture().z_chain); }
 void BM_kdl_jacobian_screw_chain(benchmark::State& state) { kdl_jacobian(state, fixture().screw_chain); }
 
-BENCHMARK(BM_helix_fk_space);
-BENCHMARK(BM_helix_fk_body);
+BENCHMARK(BM_helix_fk);
+BENCHMARK(BM_helix_fk_space_poe);
+BENCHMARK(BM_helix_fk_body_poe);
 BENCHMARK(BM_helix_jacobian_space);
 BENCHMARK(BM_helix_jacobian_body);
+BENCHMARK(BM_helix_jacobian_space_poe);
+BENCHMARK(BM_helix_jacobian_body_poe);
 BENCHMARK(BM_kdl_fk_z_chain);
 BENCHMARK(BM_kdl_fk_screw_chain);
 BENCHMARK(BM_kdl_jacobian_z_chain);
@@ -166,10 +165,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("\nKDL / helix (CPU time per call; goal FK >= 4x, Jacobian >= 5x):\n");
     std::printf("| operation | helix ns | KDL z-chain ns | ratio | KDL screw-chain ns | ratio |\n");
     std::printf("|---|---:|---:|---:|---:|---:|\n");
-    row("FK space", "BM_helix_fk_space", "BM_kdl_fk_z_chain", "BM_kdl_fk_screw_chain");
-    row("FK body", "BM_helix_fk_body", "BM_kdl_fk_z_chain", "BM_kdl_fk_screw_chain");
+    row("FK (fk)", "BM_helix_fk", "BM_kdl_fk_z_chain", "BM_kdl_fk_screw_chain");
     row("Jacobian space", "BM_helix_jacobian_space", "BM_kdl_jacobian_z_chain", "BM_kdl_jacobian_screw_chain");
     row("Jacobian body", "BM_helix_jacobian_body", "BM_kdl_jacobian_z_chain", "BM_kdl_jacobian_screw_chain");
+    row("FK space, PoE written out", "BM_helix_fk_space_poe", "BM_kdl_fk_z_chain", "BM_kdl_fk_screw_chain");
+    row("FK body, PoE written out", "BM_helix_fk_body_poe", "BM_kdl_fk_z_chain", "BM_kdl_fk_screw_chain");
+    row("Jacobian space, PoE recursion", "BM_helix_jacobian_space_poe", "BM_kdl_jacobian_z_chain",
+        "BM_kdl_jacobian_screw_chain");
+    row("Jacobian body, PoE recursion", "BM_helix_jacobian_body_poe", "BM_kdl_jacobian_z_chain",
+        "BM_kdl_jacobian_screw_chain");
   }
 
  private:

@@ -86,7 +86,7 @@ template <int N>
 void run_query(Query query, const KinOptions& o, const ArmModel<N>& model, const JointVector<N>& q) {
   switch (query) {
     case Query::kFk: {
-      const Mat4 T = o.form == "body" ? fk_body(model, q) : fk_space(model, q);
+      const Mat4 T = o.form == "body" ? fk_body_poe(model, q) : fk_space_poe(model, q);
       if (o.batch) {
         std::printf("%s\n", row_major(T).c_str());
       } else {

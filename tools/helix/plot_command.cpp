@@ -160,7 +160,7 @@ std::string arm_json(const RobotDescription& robot, const ArmModel<N>& model, co
                      const Mat4& T_view_s, const Jacobian<N>* screws, double* max_off_axis) {
   std::array<Mat4, N> T_s_joint;
   joint_frames_space(model, q, joint_origins_home<N>(robot), T_s_joint);
-  const Mat4 T_sb = fk_space(model, q);
+  const Mat4 T_sb = fk(model, q);
   std::string out = "{\"joints\": [";
   for (int i = 0; i < N; ++i) {
     const Mat4 T = compose(T_view_s, T_s_joint[static_cast<size_t>(i)]);
@@ -200,7 +200,7 @@ void run_robot(const RobotOptions& o) {
     constexpr int N = std::decay_t<decltype(model)>::kJoints;
     const JointVector<N> q = to_joint_vector<N>(joint_values(o.q, N, o.degrees, "q"));
     const bool body = o.form == "body";
-    const Mat4 T_sb = fk_space(model, q);
+    const Mat4 T_sb = fk(model, q);
     // Body form: the same arm, but every coordinate in the tool frame {b} at q, and the screw
     // axes are the body Jacobian's columns B_i(q) (J_s = Ad(T_sb) J_b).
     const Mat4 T_view_s = body ? inverse_transform(T_sb) : Mat4(Mat4::Identity());
@@ -313,7 +313,7 @@ std::string iterations_json(const RobotDescription& robot, const ArmModel<N>& mo
   for (size_t k = 0; k < trace.rows.size(); ++k) {
     const TraceRow& row = trace.rows[k];
     const JointVector<N> q = to_joint_vector<N>(row.q);
-    const Mat4 T_sb = fk_space(model, q);
+    const Mat4 T_sb = fk(model, q);
     *max_tip_mismatch = std::max(*max_tip_mismatch, (Vec3(T_sb.topRightCorner<3, 1>()) - row.tip).norm());
     out += k ? ",\n  " : "\n  ";
     out += "{\"iteration\": " + std::to_string(row.iteration) + ", \"distance_to_goal\": " +

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "helix/kinematics/factored_chain.hpp"
 #include "helix/kinematics/lie_group.hpp"
 
 namespace helix {
@@ -32,15 +33,17 @@ struct ArmModel {
   JointVector<N> q_max_rad;
   JointVector<N> v_max_rad_s;
   std::optional<JointVector<N>> a_max_rad_s2;  // acceleration limits, when the file gives them
+  FactoredChain<N> chain;  // S_space and M_home as constant links, for the fast FK and Jacobians
 };
 
-// Fills B_body from S_space and M_home. Call once after setting those two.
+// Fills what follows from S_space and M_home (B_body, chain). Call once after setting those two.
 template <int N>
-void derive_body_screws(ArmModel<N>& model) {
+void derive_model_constants(ArmModel<N>& model) {
   const Mat4 M_inv = inverse_transform(model.M_home);
   for (int i = 0; i < N; ++i) {
     model.B_body.col(i) = adjoint_apply(M_inv, Twist(model.S_space.col(i)));
   }
+  model.chain = factor_chain<N>(model.S_space, model.M_home);
 }
 
 template <int N>

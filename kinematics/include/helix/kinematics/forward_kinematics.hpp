@@ -1,10 +1,13 @@
 // Forward kinematics by the Product of Exponentials (seed 1.1):
-//   space form  T(q) = e^[S1]q1 ... e^[Sn]qn M
-//   body form   T(q) = M e^[B1]q1 ... e^[Bn]qn
-// Real-time safe: no allocation, no I/O.
+//   space form  T(q) = e^[S1]q1 ... e^[Sn]qn M     fk_space_poe
+//   body form   T(q) = M e^[B1]q1 ... e^[Bn]qn     fk_body_poe
+// and fk(), the same pose from the model's pre-factored chain (factored_chain.hpp) with one
+// batched sin/cos: what the loop, IK and the tools call. The _poe forms are the seed's formulas
+// written out, the reference fk() is tested against. Real-time safe: no allocation, no I/O.
 #pragma once
 
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/kinematics/factored_chain.hpp"
 #include "helix/kinematics/lie_group.hpp"
 
 namespace helix {
@@ -53,17 +56,30 @@ struct PoeProduct {
 };
 
 template <int N>
-Mat4 fk_space(const ArmModel<N>& model, const JointVector<N>& q) {
+Mat4 fk_space_poe(const ArmModel<N>& model, const JointVector<N>& q) {
   PoeProduct product;
   for (int i = 0; i < N; ++i) product.multiply_joint(model.S_space.col(i), q(i));
   return compose(make_transform(product.R, product.p), model.M_home);
 }
 
 template <int N>
-Mat4 fk_body(const ArmModel<N>& model, const JointVector<N>& q) {
+Mat4 fk_body_poe(const ArmModel<N>& model, const JointVector<N>& q) {
   PoeProduct product{model.M_home.template topLeftCorner<3, 3>(), model.M_home.template topRightCorner<3, 1>()};
   for (int i = 0; i < N; ++i) product.multiply_joint(model.B_body.col(i), q(i));
   return make_transform(product.R, product.p);
+}
+
+template <int N>
+Mat4 fk(const ArmModel<N>& model, const JointVector<N>& q) {
+  SimdFrame T;
+  run_factored_chain(model.chain, q.data(), T, [](int, const SimdFrame&) {});
+  return to_mat4(T);
+}
+
+// Old name of fk, for callers not yet renamed (the pose in the space frame, fast path).
+template <int N>
+Mat4 fk_space(const ArmModel<N>& model, const JointVector<N>& q) {
+  return fk(model, q);
 }
 
 }  // namespace helix

@@ -75,7 +75,7 @@ ArmModel<N> make_arm_model(const RobotDescription& robot, const std::string& too
     a_max(i) = j.a_max_rad_s2;
   }
   if (robot.has_acceleration_limits) model.a_max_rad_s2 = a_max;
-  derive_body_screws(model);
+  derive_model_constants(model);
   return model;
 }
 
