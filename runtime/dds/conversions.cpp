@@ -71,6 +71,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   msg::LoopStatistics& loop = out.loop();
   loop.ticks(in.loop.ticks);
   loop.overruns(in.loop.overruns);
+  loop.log_records_dropped(in.loop.log_records_dropped);
   loop.wakeup_latency_p50_us(in.loop.wakeup_latency_p50_us);
   loop.wakeup_latency_p99_us(in.loop.wakeup_latency_p99_us);
   loop.wakeup_latency_max_us(in.loop.wakeup_latency_max_us);
@@ -95,6 +96,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   const msg::LoopStatistics& loop = in.loop();
   out.loop.ticks = loop.ticks();
   out.loop.overruns = loop.overruns();
+  out.loop.log_records_dropped = loop.log_records_dropped();
   out.loop.wakeup_latency_p50_us = loop.wakeup_latency_p50_us();
   out.loop.wakeup_latency_p99_us = loop.wakeup_latency_p99_us();
   out.loop.wakeup_latency_max_us = loop.wakeup_latency_max_us();

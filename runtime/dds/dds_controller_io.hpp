@@ -49,6 +49,9 @@ class DdsControllerIo final : public runtime::ControllerIo {
   uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
   uint64_t rejected_requests() const { return rejected_.load(std::memory_order_relaxed); }
   uint64_t refused_requests() const { return refused_.load(std::memory_order_relaxed); }
+  // Semaphore posts that woke the DDS thread (the loop's, the request listener's, its own):
+  // with wakes coalesced, about one a tick on an idle daemon, not one a sample.
+  uint64_t wake_posts() const { return thread_->posts(); }
 
  private:
   template <typename T, size_t N>

@@ -16,13 +16,34 @@ PumpThread::~PumpThread() {
   sem_destroy(&wake_);
 }
 
-void PumpThread::wake() noexcept { sem_post(&wake_); }
+void PumpThread::wake() noexcept {
+  // acq_rel: the caller's hand-over happens before this add, and the pump thread's read of the
+  // count (acquire) then sees the hand-over. Only the add that finds 0 has to post: a non-zero
+  // count means the thread has not yet reset it, and it re-pumps when the reset fails.
+  if (wakes_.fetch_add(1, std::memory_order_acq_rel) != 0) return;
+  posts_.fetch_add(1, std::memory_order_relaxed);
+  sem_post(&wake_);
+}
 
 void PumpThread::stop() {
   if (!thread_.joinable()) return;
   stop_.store(true, std::memory_order_release);
   sem_post(&wake_);
   thread_.join();
+}
+
+void PumpThread::pump_until_no_new_wakes() {
+  uint32_t seen = wakes_.load(std::memory_order_acquire);
+  for (;;) {
+    pump_();
+    // Unchanged since we looked: everything woken for was handed over before that look, so
+    // this pump served it; the next wake finds 0 and posts. Changed: a wake came while we
+    // pumped and did not post; `seen` now holds the new count, and we pump again.
+    if (wakes_.compare_exchange_strong(seen, 0, std::memory_order_acq_rel,
+                                       std::memory_order_acquire)) {
+      return;
+    }
+  }
 }
 
 void PumpThread::run() {
@@ -35,10 +56,10 @@ void PumpThread::run() {
     deadline.tv_nsec %= 1000000000L;
     while (sem_clockwait(&wake_, CLOCK_MONOTONIC, &deadline) != 0 && errno == EINTR) {
     }
-    // Many wakes may have piled up while we pumped: one pump serves them all.
+    // A post whose wake we serve below (its count is still in wakes_): one pump serves it too.
     while (sem_trywait(&wake_) == 0) {
     }
-    pump_();
+    pump_until_no_new_wakes();
   }
   pump_();  // flush what the producers handed over last
 }

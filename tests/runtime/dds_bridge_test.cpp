@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <time.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -26,6 +28,7 @@
 #include "dds/dds_client.hpp"
 #include "dds/dds_controller_io.hpp"
 #include "dds/dds_participant.hpp"
+#include "dds/pump_thread.hpp"
 #include "dds/qos.hpp"
 #include "dds_test_support.hpp"
 #include "helix/input_error.hpp"
@@ -108,6 +111,135 @@ std::vector<std::string> own_udp_socket_addresses() {
   return addresses;
 }
 
+// Waits (up to 10 s) until done() says so; false if it never did.
+bool eventually(const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+// The thread's own period, long enough that only wakes make it pump within a test.
+constexpr std::chrono::microseconds kNoTimedPump{100000000};
+
+// Wakes that come while the thread pumps cost no post (no syscall): the thread pumps once
+// more for all of them before it sleeps. A wake once it is asleep again posts.
+TEST(PumpThread, WakesWhileItPumpsCoalesceIntoOneMorePump) {
+  std::mutex mutex;
+  std::condition_variable changed;
+  int pumps = 0;
+  bool gate_open = false;
+  PumpThread thread(
+      [&] {
+        std::unique_lock<std::mutex> lock(mutex);
+        ++pumps;
+        changed.notify_all();
+        changed.wait(lock, [&] { return gate_open; });
+      },
+      kNoTimedPump);
+  const auto pumps_reach = [&](int count) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return changed.wait_for(lock, std::chrono::seconds(10), [&] { return pumps >= count; });
+  };
+
+  thread.wake();
+  ASSERT_TRUE(pumps_reach(1));
+  EXPECT_EQ(thread.posts(), 1u);
+  for (int i = 0; i < 1000; ++i) thread.wake();  // the first pump is still running
+  EXPECT_EQ(thread.posts(), 1u);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    gate_open = true;
+  }
+  changed.notify_all();
+  ASSERT_TRUE(pumps_reach(2)) << "the wakes during the first pump were not served";
+  EXPECT_EQ(thread.posts(), 1u);
+
+  thread.wake();  // posts, or, if the thread has not gone back to sleep yet, makes it re-pump
+  ASSERT_TRUE(pumps_reach(3));
+  EXPECT_LE(thread.posts(), 2u);
+}
+
+// The hand-over contract under contention: whatever a producer handed over before its wake is
+// seen by a pump, for two producers waking at random moments (often while the thread pumps).
+TEST(PumpThread, EveryWakeIsServedByALaterPump) {
+  constexpr int kProducers = 2;
+  constexpr uint64_t kWakesEach = 3000;
+  std::array<std::atomic<uint64_t>, kProducers> handed{};
+  std::array<std::atomic<uint64_t>, kProducers> served{};
+  PumpThread thread(
+      [&] {
+        for (int p = 0; p < kProducers; ++p) {
+          served[p].store(handed[p].load(std::memory_order_relaxed), std::memory_order_relaxed);
+        }
+      },
+      kNoTimedPump);
+  std::array<bool, kProducers> all_served{};
+  std::vector<std::thread> producers;
+  for (int p = 0; p < kProducers; ++p) {
+    producers.emplace_back([&, p] {
+      std::mt19937_64 random(1234 + static_cast<uint64_t>(p));
+      std::uniform_int_distribution<int> spin(0, 2000);
+      all_served[p] = true;
+      for (uint64_t i = 1; i <= kWakesEach && all_served[p]; ++i) {
+        handed[p].store(i, std::memory_order_relaxed);
+        thread.wake();
+        for (int k = spin(random); k > 0; --k) asm volatile("");  // lands at random in a pump
+        all_served[p] = eventually([&] { return served[p].load(std::memory_order_relaxed) >= i; });
+      }
+    });
+  }
+  for (std::thread& producer : producers) producer.join();
+  for (int p = 0; p < kProducers; ++p) EXPECT_TRUE(all_served[p]) << "producer " << p << ": a wake was lost";
+  EXPECT_LE(thread.posts(), kProducers * kWakesEach);
+}
+
+// Every controller_status field survives the wire, the loop statistics included.
+TEST(Conversions, ControllerStatusRoundTripsEveryField) {
+  runtime::ControllerStatus in;
+  in.sequence = 11;
+  in.time_s = 12.5;
+  in.state = runtime::ControllerState::kHolding;
+  in.active_request_id = 13;
+  in.distance_to_go = 0.25;
+  set_reason(in.fault_reason, "a reason");
+  in.loop.ticks = 14;
+  in.loop.overruns = 15;
+  in.loop.log_records_dropped = 16;
+  in.loop.wakeup_latency_p50_us = 1.5;
+  in.loop.wakeup_latency_p99_us = 2.5;
+  in.loop.wakeup_latency_max_us = 3.5;
+  in.loop.compute_p50_us = 4.5;
+  in.loop.compute_p99_us = 5.5;
+  in.loop.compute_max_us = 6.5;
+  msg::ControllerStatus wire;
+  to_idl(in, {17, 18, 19}, wire);
+
+  runtime::ControllerStatus out;
+  BridgeCounters counters;
+  from_idl(wire, out, counters);
+  EXPECT_EQ(out.sequence, 11u);
+  EXPECT_EQ(out.time_s, 12.5);
+  EXPECT_EQ(out.state, runtime::ControllerState::kHolding);
+  EXPECT_EQ(out.active_request_id, 13u);
+  EXPECT_EQ(out.distance_to_go, 0.25);
+  EXPECT_EQ(reason_text(out.fault_reason), "a reason");
+  EXPECT_EQ(out.loop.ticks, 14u);
+  EXPECT_EQ(out.loop.overruns, 15u);
+  EXPECT_EQ(out.loop.log_records_dropped, 16u);
+  EXPECT_EQ(out.loop.wakeup_latency_p50_us, 1.5);
+  EXPECT_EQ(out.loop.wakeup_latency_p99_us, 2.5);
+  EXPECT_EQ(out.loop.wakeup_latency_max_us, 3.5);
+  EXPECT_EQ(out.loop.compute_p50_us, 4.5);
+  EXPECT_EQ(out.loop.compute_p99_us, 5.5);
+  EXPECT_EQ(out.loop.compute_max_us, 6.5);
+  EXPECT_EQ(counters.dropped_samples, 17u);
+  EXPECT_EQ(counters.rejected_requests, 18u);
+  EXPECT_EQ(counters.refused_requests, 19u);
+}
+
 TEST(DdsProfile, DefaultParticipantAnnouncesOnlyLoopbackUnicast) {
   const DdsSettings settings = dds_test_settings(150, "t150");
   DiscoveryRecorder recorder;
@@ -158,6 +290,9 @@ TEST(DdsProfile, SettingsAreCheckedAtSetUp) {
   }
 }
 
+// What the fake loop's status reports as the logging thread's dropped rows.
+constexpr uint64_t kFakeLogRecordsDropped = 7;
+
 // A stand-in for the control loop: a thread of ours that ticks at 1 kHz (absolute deadlines),
 // publishes a joint state and command each tick and a status every 20 ticks, and answers
 // each request it takes with accepted + completed. With count_allocations it counts the heap
@@ -190,6 +325,7 @@ class FakeLoop {
     runtime::JointCommandSample command;
     command.joint_count = 7;
     runtime::ControllerStatus status;
+    status.loop.log_records_dropped = kFakeLogRecordsDropped;
     MotionRequest request;
     bool counting = false;
     for (uint64_t tick = 0; !stop_.load(); ++tick) {
@@ -292,6 +428,7 @@ TEST(DdsControllerIo, RequestReplyAndStreamsReachAClient) {
   BridgeCounters counters;
   ASSERT_TRUE(client.next_status(status, counters, Seconds(10)));
   EXPECT_EQ(counters.rejected_requests, 0u);
+  EXPECT_EQ(status.loop.log_records_dropped, kFakeLogRecordsDropped);
 }
 
 // Raw wire requests the plain type cannot hold, or with non-finite numbers: the bridge

@@ -104,8 +104,11 @@ TEST(DaemonWithDds, LoopThreadAllocatesNothingAfterWarmUp) {
   }
   loop.join();
   // A fault (e.g. overruns on a loaded machine) is allowed: its path must not allocate either.
-  std::printf("loop ended with %d, %d requests accepted, %llu samples dropped by the bridge\n",
-              loop_status, accepted, static_cast<unsigned long long>(io.dropped_samples()));
+  std::printf(
+      "loop ended with %d, %d requests accepted, %llu samples dropped by the bridge, %llu DDS thread "
+      "wake posts in %llu ticks\n",
+      loop_status, accepted, static_cast<unsigned long long>(io.dropped_samples()),
+      static_cast<unsigned long long>(io.wake_posts()), static_cast<unsigned long long>(options.max_ticks));
   EXPECT_EQ(observer.allocations(), 0) << "allocations on the loop thread after warm-up";
   EXPECT_GT(accepted, 5);
 }

@@ -168,6 +168,7 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   CommandResult r = run(daemon.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
   EXPECT_NE(r.output.find("state idle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("log rows dropped 0\n"), std::string::npos) << r.output;  // no --log
 
   r = run(daemon.ctl("move-joints --deg 10 -10 5 -100 0 95 10"));
   EXPECT_EQ(r.exit_code, 0) << r.output;

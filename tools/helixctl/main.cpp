@@ -257,6 +257,7 @@ int show_status(const Options& o) {
   std::printf("fault reason %s\n", fault.empty() ? "-" : fault.c_str());
   std::printf("ticks %llu overruns %llu\n", static_cast<unsigned long long>(s.loop.ticks),
               static_cast<unsigned long long>(s.loop.overruns));
+  std::printf("log rows dropped %llu\n", static_cast<unsigned long long>(s.loop.log_records_dropped));
   std::printf("wake-up latency us p50 %.1f p99 %.1f max %.1f\n", s.loop.wakeup_latency_p50_us,
               s.loop.wakeup_latency_p99_us, s.loop.wakeup_latency_max_us);
   std::printf("compute us p50 %.1f p99 %.1f max %.1f\n", s.loop.compute_p50_us,
