@@ -109,6 +109,7 @@ class Controller {
   ArmModel<N> model_inside_margin_;  // the same arm with the enforcer's position band: what IK and QP see
   LimitEnforcer<N> enforcer_;
   JointVector<N> a_motion_;  // accelerations the generators plan with
+  JointVector<N> a_point_;   // move_point's per-tick acceleration box
   double dt_;
   int status_every_ticks_;
   int64_t stale_limit_ticks_;

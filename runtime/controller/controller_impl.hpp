@@ -72,6 +72,11 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
   // stay inside what the enforcer allows, or the enforcer would overshoot the target.
   a_motion_ = l.a_max_rad_s2 ? JointVector<N>(0.5 * *l.a_max_rad_s2)
                              : JointVector<N>::Constant(config.move_acceleration_rad_s2);
+  // move_point's QP box bounds each tick's velocity change directly, so it may use (nearly)
+  // the whole limit (the 1% keeps the command's rounding clear of the enforcer's threshold);
+  // it plans its braking with a_motion_, and the box's 2x covers the curvature of the path.
+  // Without model limits the same ratio: braking at move_acceleration, the box at twice that.
+  a_point_ = 0.99 * (l.a_max_rad_s2 ? *l.a_max_rad_s2 : JointVector<N>(2.0 * a_motion_));
   q_meas_.setZero();
 }
 
@@ -315,20 +320,19 @@ JointVector<N> Controller<N>::motion_step() {
       return brake<N>(q, dq, a_motion_, dt_).q_next;  // stay put while solving
     }
     case Phase::kPoint: {
-      // The QP's box: the per-tick velocity (and planning acceleration) limits and the
-      // position limits; the position limits win when they conflict.
+      // The QP's box, per tick: the velocity limits, the acceleration limits around the last
+      // COMMANDED step (so the enforcer has nothing to cut) and the position limits, which win
+      // when they conflict. It need not contain 0: a moving joint cannot stop within a tick.
       const JointVector<N> v_dt = l.v_max_rad_s * (scale * dt_);
-      const JointVector<N> a_dt2 = a_motion_ * (dt_ * dt_);
-      JointVector<N> lower = (-v_dt).cwiseMax(dq * dt_ - a_dt2).cwiseMax(l.q_min_rad - q);
-      JointVector<N> upper = v_dt.cwiseMin(dq * dt_ + a_dt2).cwiseMin(l.q_max_rad - q);
+      const JointVector<N> step_prev = dq * dt_;
+      const JointVector<N> ramp_dt2 = a_point_ * (dt_ * dt_);
+      JointVector<N> lower = (-v_dt).cwiseMax(step_prev - ramp_dt2).cwiseMax(l.q_min_rad - q);
+      JointVector<N> upper = v_dt.cwiseMin(step_prev + ramp_dt2).cwiseMin(l.q_max_rad - q);
       lower = lower.cwiseMin(upper);
-      // Standing still must stay feasible: a wall may ask for a stop harder than the ramp,
-      // and an infeasible box would fail the request (the enforcer still limits the rest).
-      lower = lower.cwiseMin(0.0);
-      upper = upper.cwiseMax(0.0);
       JointVector<N> q_next;
       Reason why{};
-      const PointStepStatus status = point_motion_.step(q, dq * dt_, a_dt2, lower, upper, q_next, why);
+      const PointStepStatus status =
+          point_motion_.step(q, step_prev, ramp_dt2, a_motion_ * (dt_ * dt_), lower, upper, q_next, why);
       if (status == PointStepStatus::kConverged) {
         a.q_goal = q_next;
         a.phase = Phase::kSettling;
@@ -443,6 +447,7 @@ void Controller<N>::publish_status(const TickContext& context) {
   status_.active_request_id = active_request_id();
   status_.distance_to_go = distance_to_go();
   status_.fault_reason = fault_reason_;
+  status_.enforcer_cuts = enforcer_.cuts();
   if (context.counters != nullptr) status_.loop = context.counters->statistics();
   io_.publish_status(status_);
 }

@@ -11,6 +11,7 @@
 // Real-time safe: fixed-size Eigen, no allocation, no I/O.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "helix/kinematics/arm_model.hpp"
@@ -102,6 +103,7 @@ class LimitEnforcer {
       report.position_clamped = true;
       q_next = q_band;
     }
+    if (report.position_clamped || report.velocity_scaled || report.acceleration_scaled) ++cuts_;
     dq_ = (q_next - q_) / dt_;
     q_ = q_next;
     q_cmd = q_;
@@ -113,6 +115,9 @@ class LimitEnforcer {
   const JointVector<N>& last_dq() const { return dq_; }
   const JointLimits<N>& limits() const { return limits_; }
   double period_s() const { return dt_; }
+  // Commands it changed (clamped or scaled) since construction: the motion generators plan
+  // within these limits themselves, so in normal operation this stays 0.
+  uint64_t cuts() const { return cuts_; }
 
  private:
   void position_band(JointVector<N>& lo, JointVector<N>& hi) const {
@@ -124,6 +129,7 @@ class LimitEnforcer {
   double dt_;
   JointVector<N> q_;   // last command
   JointVector<N> dq_;  // its velocity
+  uint64_t cuts_ = 0;
 };
 
 extern template class LimitEnforcer<6>;

@@ -81,6 +81,7 @@ struct ControllerStatus {
   uint32_t active_request_id = 0;  // 0: none
   double distance_to_go = 0.0;     // rad (joint moves) or m (point moves)
   Reason fault_reason{};
+  uint64_t enforcer_cuts = 0;      // commands the limit enforcer changed so far (0 in normal runs)
   LoopStatistics loop;
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime_test_support.hpp"
+#include "script/script.hpp"
 
 namespace helix::runtime {
 namespace {
@@ -165,8 +166,8 @@ TEST(Controller, MovePointDeceleratesIntoItsGoal) {
 }
 
 // With config/panda-fci.yaml the enforcer's acceleration limits are on: every commanded
-// acceleration, the end of the approach included, stays within them. (Without keep_axis: on
-// the FCI model the keep-axis forward reach still stalls at the wall, a known problem.)
+// acceleration, the end of the approach included, stays within them. (Without keep_axis; the
+// keep-axis reaches on the FCI model are in FciKeepAxisForwardReachesToTheWall.)
 TEST(Controller, MovePointEndsWithinTheFciAccelerationLimits) {
   Session s(fci_config(), {{10, forward_reach(1, false)}}, 9000);
   s.run();
@@ -199,6 +200,102 @@ TEST(Controller, MovePointAfterTheReadmeMovesReachesItsGoal) {
   EXPECT_EQ(reply_kinds(s.io, 2).back(), ReplyKind::kCompleted) << last_reason(s.io, 2);
   EXPECT_EQ(reply_kinds(s.io, 3).back(), ReplyKind::kCompleted) << last_reason(s.io, 3);
   expect_limits_held(s);
+}
+
+// --- move_point on config/panda-fci.yaml: the command is what the planner planned. ---
+
+// The README's helixctl session up to its move-point (move-joints, move-pose DLS), then `point`.
+std::vector<ScriptEntry> readme_session(const MotionRequest& point) {
+  MotionRequest pose = simple(2, RequestKind::kMovePose);
+  pose.ik_method = IkMethod::kDls;
+  pose.T_target = {1, 0, 0, 0.4, 0, -1, 0, 0, 0, 0, -1, 0.4, 0, 0, 0, 1};  // --xyz 0.4 0 0.4 --rpy 180 0 0
+  return {{0, move_joints(1, deg({10, -10, 5, -100, 0, 95, 10}))}, {3000, pose}, {8000, point}};
+}
+
+MotionRequest point_request(uint32_t id, std::array<double, 3> goal, bool keep_axis, double wall_z) {
+  MotionRequest r = simple(id, RequestKind::kMovePoint);
+  r.p_goal = goal;
+  r.keep_axis = keep_axis;
+  r.wall_count = 1;
+  r.walls[0] = {{0, 0, 1}, {0, 0, wall_z}};
+  return r;
+}
+
+// The largest commanded joint speed at tick t, rad/s.
+double command_speed(const Session& s, uint64_t t) {
+  double v = 0.0;
+  for (size_t i = 0; i < 7; ++i) v = std::max(v, std::abs(s.at(t).q_cmd[i] - s.at(t - 1).q_cmd[i]) * s.config.rate_hz);
+  return v;
+}
+
+// Every request done (completed, or failed with a reason); the command within the FCI position,
+// velocity and acceleration limits at every tick; the enforcer never had to change a command;
+// each move ended with the command at rest, having come in slowly.
+void expect_clean_fci_session(const Session& s) {
+  expect_limits_held(s);
+  EXPECT_EQ(s.io.last_status().enforcer_cuts, 0u);
+  for (const ScriptEntry& e : s.io.entries()) {
+    const RecordedReply* r = s.io.final_reply(e.request.id);
+    ASSERT_NE(r, nullptr) << e.request.id;
+    ASSERT_TRUE(r->reply.kind == ReplyKind::kCompleted || r->reply.kind == ReplyKind::kFailed) << e.request.id;
+    if (r->reply.kind == ReplyKind::kFailed) {
+      EXPECT_NE(r->reply.reason[0], '\0') << e.request.id;
+    }
+    if (r->reply.kind == ReplyKind::kCompleted) {
+      EXPECT_LE(command_speed(s, r->tick), 0.01) << e.request.id << " at tick " << r->tick;
+    }
+  }
+}
+
+// Sim-time ticks at which each request of the session got its final reply (for the report).
+std::string final_ticks(const Session& s) {
+  std::string out;
+  for (const ScriptEntry& e : s.io.entries()) {
+    const RecordedReply* r = s.io.final_reply(e.request.id);
+    out += " " + std::to_string(e.request.id) + ":" + (r == nullptr ? std::string("-") : std::to_string(r->tick)) +
+           (r != nullptr && r->reply.kind == ReplyKind::kCompleted ? "" : "(" + last_reason(s.io, e.request.id) + ")");
+  }
+  return out;
+}
+
+TEST(Controller, FciDemoScriptCompletesWithinTheLimitsAndNothingCut) {
+  Session s(fci_config(), load_script(std::string(HELIX_SOURCE_DIR) + "/config/demo-script.yaml"), 20000);
+  s.run();
+  for (const ScriptEntry& e : s.io.entries()) {
+    EXPECT_EQ(reply_kinds(s.io, e.request.id).back(), ReplyKind::kCompleted) << final_ticks(s);
+  }
+  expect_clean_fci_session(s);
+  std::printf("FCI demo script final replies:%s\n", final_ticks(s).c_str());
+}
+
+TEST(Controller, FciReadmeMovePointsCompleteWithinTheLimitsAndNothingCut) {
+  // The README's move-point 0.45 0 0.3 --keep-axis --wall 0 0 1 0 0 0.25, and the earlier
+  // README example 0.35 0 0.5 --keep-axis with a wall at z = 0.05.
+  for (const MotionRequest& point : {point_request(3, {0.45, 0.0, 0.3}, true, 0.25),
+                                     point_request(3, {0.35, 0.0, 0.5}, true, 0.05)}) {
+    Session s(fci_config(), readme_session(point), 16000);
+    s.run();
+    SCOPED_TRACE(final_ticks(s));
+    EXPECT_EQ(reply_kinds(s.io, 3).back(), ReplyKind::kCompleted) << last_reason(s.io, 3);
+    expect_clean_fci_session(s);
+    std::printf("FCI README move-point %.2f %.2f %.2f:%s\n", point.p_goal[0], point.p_goal[1], point.p_goal[2],
+                final_ticks(s).c_str());
+  }
+}
+
+TEST(Controller, FciKeepAxisForwardReachesToTheWall) {
+  // The chapter 3 reaches with the z = 0.29 wall from the chapter 3 start pose, with and
+  // without keep_axis, and 0.45 0 0.3 (they used to stall at the wall on the FCI model).
+  for (const MotionRequest& point : {forward_reach(1, true), forward_reach(1, false),
+                                     point_request(1, {0.45, 0.0, 0.3}, true, 0.29)}) {
+    Session s(fci_config(), {{10, point}}, 12000);
+    s.run();
+    SCOPED_TRACE(final_ticks(s));
+    EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
+    expect_clean_fci_session(s);
+    std::printf("FCI move-point %.2f %.2f %.2f keep_axis %d:%s\n", point.p_goal[0], point.p_goal[1], point.p_goal[2],
+                point.keep_axis ? 1 : 0, final_ticks(s).c_str());
+  }
 }
 
 TEST(Controller, StopDeceleratesThenHolds) {

@@ -196,8 +196,17 @@ class ToolTipController {
   // One iteration with extra per-step bounds dq_lower <= dq <= dq_upper (e.g. the daemon's
   // velocity limits times the period), intersected with the joint-limit bounds.
   ReachStatus step(const JointVector<N>& dq_lower, const JointVector<N>& dq_upper) {
+    return step(dq_lower, dq_upper, JointVector<N>::Zero());
+  }
+
+  // The same, with the line search backtracking from the QP step toward dq_fallback instead of
+  // toward 0 (candidates dq_fallback + alpha (dq - dq_fallback)). For a caller whose box does
+  // not contain 0 (helixd: a joint moving at v can only slow down by a_max dt in one tick),
+  // a fallback inside the box keeps every candidate inside it (the box is convex).
+  ReachStatus step(const JointVector<N>& dq_lower, const JointVector<N>& dq_upper, const JointVector<N>& dq_fallback) {
     if (!started_) return ReachStatus::kInvalidInput;
-    if (dq_lower.hasNaN() || dq_upper.hasNaN() || (dq_lower.array() > dq_upper.array()).any()) {
+    if (dq_lower.hasNaN() || dq_upper.hasNaN() || !dq_fallback.allFinite() ||
+        (dq_lower.array() > dq_upper.array()).any()) {
       return ReachStatus::kInvalidInput;
     }
     if (converged(state_)) return ReachStatus::kConverged;
@@ -248,7 +257,7 @@ class ToolTipController {
     ReachState<N> candidate;
     bool accepted = false;
     for (int i = 0; i <= settings_.line_search_steps; ++i) {
-      make_candidate(alpha, dq, candidate);
+      make_candidate(dq_fallback + alpha * (dq - dq_fallback), candidate);
       const bool closer = !settings_.keep_axis ||
                           (settings_.line_search_on_objective ? objective(candidate) <= objective(state_)
                                                               : candidate.distance_to_goal <= state_.distance_to_goal);
@@ -263,7 +272,9 @@ class ToolTipController {
       // The seed takes the last (smallest) alpha anyway; a wall crossing is never taken.
       if (candidate.min_wall_distance < 0.0) return stall_status(dq);
     }
-    if ((alpha * dq).template lpNorm<Eigen::Infinity>() < settings_.stall_step_rad) return stall_status(dq);
+    if ((dq_fallback + alpha * (dq - dq_fallback)).template lpNorm<Eigen::Infinity>() < settings_.stall_step_rad) {
+      return stall_status(dq);
+    }
     state_ = candidate;
     ++iterations_;
     record(state_);
@@ -280,6 +291,13 @@ class ToolTipController {
     result.state = state_;
     result.last_qp_status = last_qp_status_;
     return result;
+  }
+
+  // Continues from q instead of the last iterate (same goal, initial axis and walls): for a
+  // caller whose iterates can be changed on the way to the arm (helixd's limit enforcer).
+  void resync(const JointVector<N>& q) {
+    evaluate(q, state_);
+    update_wall_distance(state_);
   }
 
   const ReachState<N>& state() const { return state_; }
@@ -309,8 +327,8 @@ class ToolTipController {
     return normals_[static_cast<size_t>(k)].dot(s.tip) - offsets_[static_cast<size_t>(k)];
   }
 
-  void make_candidate(double alpha, const JointVector<N>& dq, ReachState<N>& c) const {
-    JointVector<N> q = state_.q + alpha * dq;
+  void make_candidate(const JointVector<N>& dq, ReachState<N>& c) const {
+    JointVector<N> q = state_.q + dq;
     // dq is inside the bounds; this only removes the last-bit rounding of q + (q_max - q).
     q = q.cwiseMax(model_.q_min_rad).cwiseMin(model_.q_max_rad);
     evaluate(q, c);
