@@ -423,7 +423,7 @@ void Controller<N>::reply_text(uint32_t id, ReplyKind kind, const char* format, 
 
 template <int N>
 Vec3 Controller<N>::tip_position(const JointVector<N>& q) const {
-  return fk_space(model_, q).template topRightCorner<3, 1>();
+  return fk(model_, q).template topRightCorner<3, 1>();
 }
 
 template <int N>

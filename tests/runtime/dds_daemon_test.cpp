@@ -182,7 +182,7 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   const ArmModel<7> model = make_arm_model<7>(robot, "cylinder");
   JointVector<7> q;
   q << 0, 0, 0, -90 * kDeg, 0, 90 * kDeg, 0;
-  const Eigen::Matrix4d T = fk_space(model, q);
+  const Eigen::Matrix4d T = fk(model, q);
   Eigen::Matrix<double, 4, 4, Eigen::RowMajor> T_row = T;
   r = run(daemon.ctl("move-pose --method dls " + numbers(T_row.data(), 16)));
   EXPECT_EQ(r.exit_code, 0) << r.output;

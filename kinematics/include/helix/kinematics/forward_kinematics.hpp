@@ -76,10 +76,4 @@ Mat4 fk(const ArmModel<N>& model, const JointVector<N>& q) {
   return to_mat4(T);
 }
 
-// Old name of fk, for callers not yet renamed (the pose in the space frame, fast path).
-template <int N>
-Mat4 fk_space(const ArmModel<N>& model, const JointVector<N>& q) {
-  return fk(model, q);
-}
-
 }  // namespace helix

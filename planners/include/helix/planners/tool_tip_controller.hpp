@@ -310,7 +310,7 @@ class ToolTipController {
 
  private:
   void evaluate(const JointVector<N>& q, ReachState<N>& s) const {
-    const Mat4 T = fk_space(model_, q);
+    const Mat4 T = fk(model_, q);
     s.q = q;
     s.tip = T.template topRightCorner<3, 1>();
     s.axis = T.template topLeftCorner<3, 3>() * settings_.tool_axis_tool;
