@@ -8,12 +8,12 @@
 //   e^[S1]q1 ... e^[Sn]qn M = G_1 Z(q1) (G_1^-1 G_2) Z(q2) ... Z(qn) (G_n^-1 M)
 //                           = L_0 Z(q1) L_1 Z(q2) ... Z(qn) L_n
 //
-// Multiplying by Z(q) mixes two columns (revolute) or moves the origin (prismatic), so each
+// Z(q) L_i only mixes two rows of L_i (revolute) or moves its origin (prismatic), so each
 // joint costs one 3x4 product instead of a Rodrigues formula plus a 3x4 product. The running
 // product before Z(qi) is joint i's frame at q: its z column is the current axis and its
 // origin a point on it, which is what the space Jacobian column needs. Same numbers as the
-// literal PoE (fk_space, fk_body) to round-off; tests/kinematics/test_factored_chain.cpp
-// checks that on 10,000 configurations.
+// literal PoE (fk_space_poe, fk_body_poe) to round-off; tests/kinematics/test_factored_chain.cpp
+// checks that on 10,000 configurations per tool.
 #pragma once
 
 #include <Eigen/Core>
