@@ -68,6 +68,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   out.active_request_id(in.active_request_id);
   out.distance_to_go(in.distance_to_go);
   out.fault_reason(reason_text(in.fault_reason));
+  out.enforcer_cuts(in.enforcer_cuts);
   msg::LoopStatistics& loop = out.loop();
   loop.ticks(in.loop.ticks);
   loop.overruns(in.loop.overruns);
@@ -93,6 +94,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   out.active_request_id = in.active_request_id();
   out.distance_to_go = in.distance_to_go();
   set_reason(out.fault_reason, in.fault_reason().c_str());
+  out.enforcer_cuts = in.enforcer_cuts();
   const msg::LoopStatistics& loop = in.loop();
   out.loop.ticks = loop.ticks();
   out.loop.overruns = loop.overruns();

@@ -205,6 +205,7 @@ TEST(Conversions, ControllerStatusRoundTripsEveryField) {
   in.active_request_id = 13;
   in.distance_to_go = 0.25;
   set_reason(in.fault_reason, "a reason");
+  in.enforcer_cuts = 20;
   in.loop.ticks = 14;
   in.loop.overruns = 15;
   in.loop.log_records_dropped = 16;
@@ -226,6 +227,7 @@ TEST(Conversions, ControllerStatusRoundTripsEveryField) {
   EXPECT_EQ(out.active_request_id, 13u);
   EXPECT_EQ(out.distance_to_go, 0.25);
   EXPECT_EQ(reason_text(out.fault_reason), "a reason");
+  EXPECT_EQ(out.enforcer_cuts, 20u);
   EXPECT_EQ(out.loop.ticks, 14u);
   EXPECT_EQ(out.loop.overruns, 15u);
   EXPECT_EQ(out.loop.log_records_dropped, 16u);

@@ -207,6 +207,11 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   r = run(daemon.ctl("recover"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("nothing to recover"), std::string::npos) << r.output;
+  // Every move above planned inside the limits by itself: the enforcer, which counts every
+  // command it changes, never had to cut one. Read from the wire, as an operator would.
+  r = run(daemon.ctl("status"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("enforcer cuts 0\n"), std::string::npos) << r.output;
   r = run(daemon.ctl("--no-wait move-joints --deg 0 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("accepted"), std::string::npos) << r.output;
