@@ -2,17 +2,18 @@
 find_package(orocos_kdl REQUIRED)
 find_package(benchmark REQUIRED)
 
-add_executable(bench_ik bench_ik.cpp)
+# helix's IK (bench_ik.cpp) in the project's build; KDL's (kdl_ik_runner.cpp, the only file that
+# includes KDL headers, plain doubles at its interface) in Debian's generic one.
+add_executable(bench_ik bench_ik.cpp kdl_ik_runner.cpp)
 target_link_libraries(bench_ik PRIVATE helix::planners helix::config CLI11::CLI11 ${orocos_kdl_LIBRARIES})
 target_include_directories(bench_ik PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(bench_ik PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
+# Hidden: the executable must not export its own (native) copies of Eigen's out-of-line functions,
+# or libkdl's calls bind to them instead of libkdl's (see bench_ik.cpp: aligned_malloc).
+set_target_properties(bench_ik PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(HELIX_NATIVE_ARCH)
-  # KDL's IK solver classes (LMA) hold Eigen members whose inline code differs between an AVX
-  # build and Debian's generic one: compiled native, CartToJnt aborted with "double free or
-  # corruption". This benchmark is compiled generic, like KDL, so helix's IK is timed as a
-  # portable build here (bench_kinematics keeps the native build; it uses only KDL's FK and
-  # Jacobian solvers, checked against helix at start).
-  target_compile_options(bench_ik PRIVATE -march=x86-64 -mtune=generic)
+  # Appended after the target's flags, so this -march wins.
+  set_source_files_properties(kdl_ik_runner.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 endif()
 
 # helixd's loop on the steady clock (a plain executable; tests/runtime runs it 2 s as a smoke test).

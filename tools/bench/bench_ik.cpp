@@ -14,16 +14,24 @@
 //                    solve whose measured time exceeds 5 ms is counted as a failure (its time
 //                    is still reported as measured, so the mean is not flattered either way).
 //                    NR_JL: ChainFkSolverPos_recursive + ChainIkSolverVel_pinv, eps 1e-5.
+//
+// Two builds in one executable: this file (helix's solvers, the timing loop, the success check
+// with helix's FK) is compiled with the project's flags (native by default); KDL is called only
+// from kdl_ik_runner.cpp, compiled generic like Debian's libkdl, through plain doubles (row-major
+// poses, joint values). Why: compiled native as one file, KDL's LMA solver aborted in CartToJnt
+// with "double free or corruption". Under AVX, Eigen's heap alignment (EIGEN_DEFAULT_ALIGN_BYTES)
+// stays 32 even with EIGEN_MAX_ALIGN_BYTES=16, so a native Eigen::internal::aligned_malloc
+// offsets its pointers; the executable exported its copy of that weak function, libkdl's calls
+// bound to it, and libkdl's inlined free (plain free, generic build) freed the offset pointer.
+// Hence also hidden visibility for bench_ik (tools/bench/CMakeLists.txt): helix's solvers here
+// still instantiate that function natively, and libkdl must keep its own.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <time.h>
 
 #include <cstdio>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainiksolverpos_lma.hpp>
-#include <kdl/chainiksolverpos_nr_jl.hpp>
-#include <kdl/chainiksolvervel_pinv.hpp>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,7 +40,8 @@
 #include "helix/planners/ik_best.hpp"
 #include "helix/planners/ik_dls.hpp"
 #include "helix/planners/ik_newton.hpp"
-#include "kdl_chain.hpp"
+#include "kdl_ik_runner.hpp"
+#include "z_chain_frames.hpp"
 
 namespace {
 
@@ -63,17 +72,36 @@ bool success(const ArmModel<kN>& model, const Mat4& T_sd, const JointVector<kN>&
   return position_error < kSuccessTolerance && rotation_error < kSuccessTolerance;
 }
 
+bench::RowMajorPose to_row_major(const Mat4& T) {
+  bench::RowMajorPose out{};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out[static_cast<size_t>(4 * r + c)] = T(r, c);
+  }
+  return out;
+}
+
+Mat4 from_row_major(const bench::RowMajorPose& T) {
+  Mat4 out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out(r, c) = T[static_cast<size_t>(4 * r + c)];
+  }
+  return out;
+}
+
+std::vector<double> to_std(const JointVector<kN>& q) { return {q.data(), q.data() + kN}; }
+
+// solve(k) answers target k; every solver sees the same targets in the same order.
 template <typename Solve>
 Row run(const std::string& name, const ArmModel<kN>& model, const std::vector<Mat4>& targets, Solve&& solve) {
   Row row;
   row.name = name;
   row.times_us.reserve(targets.size());
-  for (const Mat4& T_sd : targets) {
+  for (size_t k = 0; k < targets.size(); ++k) {
     const double start = thread_cpu_us();
-    const JointVector<kN> q = solve(T_sd);
+    const JointVector<kN> q = solve(k);
     const double us = thread_cpu_us() - start;
     row.times_us.push_back(us);
-    if (us <= kBudgetUs && success(model, T_sd, q)) ++row.successes;
+    if (us <= kBudgetUs && success(model, targets[k], q)) ++row.successes;
   }
   return row;
 }
@@ -136,55 +164,49 @@ int main(int argc, char** argv) {
     options.time_budget_us = kBudgetUs;
     options.budget_in_thread_cpu_time = true;
     IkBest<kN> solver(model, options);
-    rows.push_back(run("helix best", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+    rows.push_back(run("helix best", model, targets, [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
   IkOptions as_they_are;
   as_they_are.tolerance = 1e-6;
   as_they_are.max_iterations = 100;
   {
     IkNewton<kN> solver(model, as_they_are);
-    rows.push_back(run("helix newton (seed 1.6)", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+    rows.push_back(run("helix newton (seed 1.6)", model, targets,
+                      [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
   {
     IkDls<kN> solver(model, as_they_are);
-    rows.push_back(run("helix dls (seed 1.17)", model, targets, [&](const Mat4& T) { return solver.solve(T, q_mid).q; }));
+    rows.push_back(run("helix dls (seed 1.17)", model, targets,
+                      [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
 
-  const KDL::Chain chain = bench::make_z_chain(model);
-  const KDL::JntArray q_min = bench::to_kdl<kN>(model.q_min_rad);
-  const KDL::JntArray q_max = bench::to_kdl<kN>(model.q_max_rad);
-  const KDL::JntArray q_init = bench::to_kdl<kN>(q_mid);
-  {
-    // The chain must reproduce helix's pose, or the comparison means nothing.
-    KDL::ChainFkSolverPos_recursive kdl_fk(chain);
-    KDL::Frame F;
-    kdl_fk.JntToCart(q_init, F);
-    if (!(bench::from_kdl(F) - fk(model, q_mid)).isZero(1e-12)) {
-      std::fprintf(stderr, "bench_ik: the KDL chain does not reproduce helix's FK\n");
-      return 1;
-    }
+  bench::KdlIkSettings kdl_settings;
+  for (const Mat4& A : bench::z_chain_frames(model)) kdl_settings.z_chain_frames.push_back(to_row_major(A));
+  kdl_settings.q_min_rad = to_std(model.q_min_rad);
+  kdl_settings.q_max_rad = to_std(model.q_max_rad);
+  kdl_settings.q_init_rad = to_std(q_mid);
+  kdl_settings.nr_jl_max_iterations = static_cast<unsigned>(kdl_nr_jl_iterations);
+  kdl_settings.lma_max_iterations = kdl_lma_iterations;
+  bench::KdlIkRunner kdl(kdl_settings);
+  // The chain must reproduce helix's pose, or the comparison means nothing.
+  if (!(from_row_major(kdl.fk(std::span<const double>(q_mid.data(), kN))) - fk(model, q_mid)).isZero(1e-12)) {
+    std::fprintf(stderr, "bench_ik: the KDL chain does not reproduce helix's FK\n");
+    return 1;
   }
-  {
-    KDL::ChainFkSolverPos_recursive kdl_fk(chain);
-    KDL::ChainIkSolverVel_pinv vel(chain);
-    KDL::ChainIkSolverPos_NR_JL solver(chain, q_min, q_max, kdl_fk, vel, static_cast<unsigned>(kdl_nr_jl_iterations), 1e-5);
-    KDL::JntArray q_out(kN);
-    rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, [&](const Mat4& T) {
-      solver.CartToJnt(q_init, bench::to_kdl(T), q_out);
-      return JointVector<kN>(q_out.data);
-    }));
-  }
-  {
-    // Unit weights: LMA stops on the weighted error norm, and its default rotation weight 0.1
-    // would stop it at rotation errors up to 1e-4 rad, outside the success criterion.
-    Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
-    KDL::ChainIkSolverPos_LMA solver(chain, weights, 1e-5, kdl_lma_iterations);
-    KDL::JntArray q_out(kN);
-    rows.push_back(run("KDL ChainIkSolverPos_LMA", model, targets, [&](const Mat4& T) {
-      solver.CartToJnt(q_init, bench::to_kdl(T), q_out);
-      return JointVector<kN>(q_out.data);
-    }));
-  }
+  // Converted once, outside the timed solves (helix's solvers take the Mat4 targets as they are).
+  std::vector<bench::RowMajorPose> kdl_targets;
+  kdl_targets.reserve(count);
+  for (const Mat4& T : targets) kdl_targets.push_back(to_row_major(T));
+  rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, [&](size_t k) {
+    JointVector<kN> q;
+    kdl.solve_nr_jl(kdl_targets[k], std::span<double>(q.data(), kN));
+    return q;
+  }));
+  rows.push_back(run("KDL ChainIkSolverPos_LMA", model, targets, [&](size_t k) {
+    JointVector<kN> q;
+    kdl.solve_lma(kdl_targets[k], std::span<double>(q.data(), kN));
+    return q;
+  }));
 
   std::printf("TRAC-IK protocol, %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, LMA maxiter %d\n\n",
               count, tool.c_str(), kBudgetUs, kdl_nr_jl_iterations, kdl_lma_iterations);

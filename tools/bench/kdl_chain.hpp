@@ -4,8 +4,11 @@
 //                segment with an identity tip, so the chain product is e^[S1]q1 ... e^[Sn]qn,
 //                then a fixed segment M. The literal PoE.
 //   z chain:     each joint frame A_i has its z axis on the screw axis (the URDF/DH shape KDL is
-//                usually fed): fixed A_1, then per joint RotZ with tip A_i^-1 A_(i+1), A_(n+1) = M.
-//                KDL's fastest path (RotZ needs no axis-angle rotation); the fair comparison.
+//                usually fed): fixed A_1, then per joint RotZ with tip A_i^-1 A_(i+1), A_(n+1) = M
+//                (frames from z_chain_frames.hpp). KDL's fastest path (RotZ needs no axis-angle
+//                rotation); the fair comparison.
+// bench_kinematics includes this header in its native build (it uses KDL's FK and Jacobian
+// solvers only); bench_ik does not: its KDL side is kdl_ik_runner.cpp, compiled generic.
 // KDL twists and Jacobians are [v; omega] with the reference point at the tool, expressed in
 // the base frame; convert with to_space_jacobian below.
 #pragma once
@@ -17,6 +20,7 @@
 
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/lie_group.hpp"
+#include "z_chain_frames.hpp"
 
 namespace helix::bench {
 
@@ -34,10 +38,6 @@ inline Mat4 from_kdl(const KDL::Frame& F) {
   return T;
 }
 
-// A point on the revolute axis: for unit omega, v = -omega x q gives q = omega x v (the foot of
-// the perpendicular from the origin).
-inline Vec3 axis_point(const Twist& S) { return S.head<3>().cross(S.tail<3>()); }
-
 template <int N>
 KDL::Chain make_screw_chain(const ArmModel<N>& model) {
   KDL::Chain chain;
@@ -52,28 +52,12 @@ KDL::Chain make_screw_chain(const ArmModel<N>& model) {
   return chain;
 }
 
-// A frame at the axis point whose z axis is omega.
-inline Mat4 axis_frame(const Twist& S) {
-  const Vec3 z = S.head<3>().normalized();
-  const Vec3 helper = std::abs(z.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  const Vec3 x = helper.cross(z).normalized();
-  Mat3 R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return make_transform(R, axis_point(S));
-}
-
 template <int N>
 KDL::Chain make_z_chain(const ArmModel<N>& model) {
+  const std::array<Mat4, N + 1> frames = z_chain_frames(model);
   KDL::Chain chain;
-  Mat4 A_prev = axis_frame(model.S_space.col(0));
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(A_prev)));
-  for (int i = 0; i < N; ++i) {
-    const Mat4 A_next = i + 1 < N ? axis_frame(model.S_space.col(i + 1)) : model.M_home;
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), to_kdl(compose(inverse_transform(A_prev), A_next))));
-    A_prev = A_next;
-  }
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(frames[0])));
+  for (size_t i = 1; i < frames.size(); ++i) chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), to_kdl(frames[i])));
   return chain;
 }
 
