@@ -5,6 +5,12 @@
 //   - brake: decelerate the current velocity to rest, keeping its direction.
 // Both are computed from the enforcer's last command (q, dq), so a step the enforcer shortened
 // is simply continued from where the arm was really sent. Real-time safe.
+//
+// move_to starts from the current velocity, which need not point at the target (a move
+// preempted by one in another direction, a move_point taken over): while the velocity the
+// trapezoid asks for is more than twice the planning acceleration away (what the enforcer
+// allows when its limits are on), the velocity turns toward it at that rate instead, so the
+// arm curves onto the new line rather than the enforcer cutting the step.
 #pragma once
 
 #include <cmath>
@@ -46,7 +52,16 @@ JointStep<N> move_to(const JointVector<N>& q, const JointVector<N>& dq, const Jo
   double speed_next = std::min(speed + accel * dt, speed_max);
   speed_next = std::min(speed_next, std::sqrt(2.0 * accel * distance));  // braking distance
   const double step = speed_next * dt;
-  if (step >= distance) {
+  const bool arriving = step >= distance;
+  const JointVector<N> dq_wanted = arriving ? JointVector<N>(delta / dt) : JointVector<N>(u * speed_next);
+  // On the line the change is at most accel dt along u, up to 2x in the ramp's last ticks.
+  const JointVector<N> change = dq_wanted - dq;
+  const double turn_ratio = (change.cwiseAbs().array() / (a_max.array() * dt)).maxCoeff();
+  if (turn_ratio > 2.0) {
+    out.q_next = q + (dq + change * (2.0 / turn_ratio)) * dt;
+    return out;
+  }
+  if (arriving) {
     out.q_next = q_target;
     out.arrived = true;
   } else {

@@ -128,6 +128,34 @@ TEST(ToolTipController, NanAndInfInputsAreInvalid) {
   EXPECT_EQ(controller.state().q, q0());
 }
 
+// Finite but absurd goals overflow inside the step (|b1|^2 ~ 1e600): each run ends with a
+// verdict, and every iterate it took is finite and inside the joint limits.
+TEST(ToolTipController, HugeFiniteGoalsNeverYieldANonFiniteIterate) {
+  const ArmModel<7> model = cylinder_model();
+  const VirtualWall floor{Vec3(0, 0, 1), Vec3(0, 0, 0.05)};
+  for (const bool keep_axis : {false, true}) {
+    ToolTipSettings settings;
+    settings.keep_axis = keep_axis;
+    settings.max_iterations = 200;
+    Controller controller(model, settings);
+    for (const double far : {1e150, 1e200, 1e300, std::numeric_limits<double>::max()}) {
+      for (const Vec3& goal : {Vec3(far, 0, 0.3), Vec3(0.5, -far, 0.3), Vec3(0.4, 0.1, far)}) {
+        ReachStatus status = controller.start(q0(), goal, std::span(&floor, 1));
+        int steps = 0;
+        while (status == ReachStatus::kRunning && steps++ < 1000) status = controller.step();
+        SCOPED_TRACE(::testing::Message() << "goal " << goal.transpose() << " keep_axis " << keep_axis);
+        EXPECT_NE(status, ReachStatus::kRunning);
+        EXPECT_NE(status, ReachStatus::kConverged);
+        EXPECT_TRUE(controller.state().q.allFinite());
+        EXPECT_TRUE((controller.state().q.array() >= model.q_min_rad.array()).all());
+        EXPECT_TRUE((controller.state().q.array() <= model.q_max_rad.array()).all());
+        std::printf("goal %.3g %.3g %.3g keep_axis %d: %s after %d steps\n", goal.x(), goal.y(), goal.z(),
+                    keep_axis ? 1 : 0, to_string(status), controller.iterations());
+      }
+    }
+  }
+}
+
 TEST(ToolTipController, StartOnTheWrongSideOfAWall) {
   const ArmModel<7> model = cylinder_model();
   Controller controller(model, ToolTipSettings{});

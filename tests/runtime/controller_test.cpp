@@ -110,6 +110,9 @@ TEST(Controller, CommandsNeverExceedAccelerationLimitsWhenConfigured) {
   s.run();
   expect_limits_held(s);
   EXPECT_EQ(reply_kinds(s.io, 5).back(), ReplyKind::kCompleted);
+  // The preemption at tick 400 reverses most joints at full speed: the generator turns the
+  // velocity around within the limits itself, so the enforcer has nothing to cut.
+  EXPECT_EQ(s.io.last_status().enforcer_cuts, 0u);
 }
 
 // The chapter 3 forward reach with its wall (config/demo-script.yaml keeps the axis too).
@@ -295,6 +298,31 @@ TEST(Controller, FciKeepAxisForwardReachesToTheWall) {
     expect_clean_fci_session(s);
     std::printf("FCI move-point %.2f %.2f %.2f keep_axis %d:%s\n", point.p_goal[0], point.p_goal[1], point.p_goal[2],
                 point.keep_axis ? 1 : 0, final_ticks(s).c_str());
+  }
+}
+
+// A move taken over mid-motion by one in another direction, on the FCI model: the new move
+// turns the velocity within the acceleration limits (no enforcer cut) and completes at rest.
+TEST(Controller, FciPreemptingMovesTurnWithinTheLimitsAndNothingCut) {
+  std::vector<double> joint1_only = kStart, joint2_only = kStart;
+  joint1_only[0] += 60.0 * kDeg;
+  joint2_only[1] += 40.0 * kDeg;
+  const std::vector<std::vector<ScriptEntry>> scripts = {
+      // perpendicular in joint space, joint 1 at full speed when it is taken over
+      {{0, move_joints(1, joint1_only, 1.0)}, {300, move_joints(2, joint2_only, 1.0)}},
+      // reversed, taken over while still accelerating
+      {{0, move_joints(1, kTargetA, 1.0)}, {150, move_joints(2, kStart, 1.0)}},
+      // a move_point on its way to the wall, taken over by a joint move
+      {{10, forward_reach(1, true)}, {700, move_joints(2, kStart, 0.5)}},
+  };
+  for (const std::vector<ScriptEntry>& script : scripts) {
+    Session s(fci_config(), script, 8000);
+    s.run();
+    SCOPED_TRACE(final_ticks(s));
+    EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kFailed);
+    EXPECT_NE(last_reason(s.io, 1).find("preempted by request 2"), std::string::npos);
+    EXPECT_EQ(reply_kinds(s.io, 2).back(), ReplyKind::kCompleted) << last_reason(s.io, 2);
+    expect_clean_fci_session(s);
   }
 }
 

@@ -51,6 +51,7 @@ enum class ReachStatus {
   kInfeasible,          // contradictory walls, or a step QP (with the caller's bounds) infeasible
   kInvalidInput,        // NaN/Inf in q, goal, walls or bounds, zero wall normal, q outside limits
   kStartViolatesWall,   // the start tip is on the wrong side of a wall given with its side
+  kNonFiniteStep,       // finite input overflowed in the QP or the step (e.g. a goal 1e300 m away)
 };
 
 inline const char* to_string(ReachStatus status) {
@@ -63,6 +64,7 @@ inline const char* to_string(ReachStatus status) {
     case ReachStatus::kInfeasible: return "infeasible";
     case ReachStatus::kInvalidInput: return "invalid_input";
     case ReachStatus::kStartViolatesWall: return "start_violates_wall";
+    case ReachStatus::kNonFiniteStep: return "non_finite_step";
   }
   return "unknown";
 }
@@ -250,6 +252,9 @@ class ToolTipController {
       return last_qp_status_ == QpStatus::kInvalidInput ? ReachStatus::kInvalidInput : ReachStatus::kStalled;
     }
     const JointVector<N> dq = qp_result_.x;
+    // The QP checks its input, but finite input can still overflow on the way; nothing
+    // non-finite is ever taken as an iterate (the daemon would send it to the arm).
+    if (!dq.allFinite()) return ReachStatus::kNonFiniteStep;
 
     // Backtracking: on the tip distance for the axis variants (Algorithm 5), on the real wall
     // side for every variant with walls.
@@ -274,6 +279,9 @@ class ToolTipController {
     }
     if ((dq_fallback + alpha * (dq - dq_fallback)).template lpNorm<Eigen::Infinity>() < settings_.stall_step_rad) {
       return stall_status(dq);
+    }
+    if (!candidate.q.allFinite() || !candidate.tip.allFinite() || std::isnan(candidate.distance_to_goal)) {
+      return ReachStatus::kNonFiniteStep;
     }
     state_ = candidate;
     ++iterations_;
