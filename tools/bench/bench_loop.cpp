@@ -4,9 +4,12 @@
 // (p50, p99, max) and the overruns (compute vs late wake-up, see loop/fixed_rate_loop.hpp).
 // --mode baseline runs the same loop with no work at all (the same FixedRateLoop, so the same
 // clock_nanosleep(TIMER_ABSTIME) sleeps and the same statistics): the jitter the machine has by
-// itself. --mode both runs the baseline, then the loop. --spin-margin-us overrides the config's
-// spin_margin_us. Prints the load average before and after each run. A plain executable, not a
-// test: timing depends on the machine.
+// itself. --mode stall only reads the clock in a busy loop (no sleep, no system call): every
+// gap between two reads is time the thread did not run, taken by the kernel or, on a virtual
+// machine, by the host; a gap longer than the period makes any loop miss a deadline, whatever
+// it does. --mode both runs the baseline, then the loop; --mode all the stall probe first.
+// --spin-margin-us overrides the config's spin_margin_us. Prints the load average before and
+// after each run. A plain executable, not a test: timing depends on the machine.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
@@ -172,6 +175,36 @@ void run_baseline(const helix::config::DaemonConfig& config, double seconds) {
   print_load("after");
 }
 
+// Busy-reads the clock for `seconds`: the gaps the thread was not running. No sleep, so the
+// CPU never idles (on a VM: the host never sees an idle vCPU to deschedule).
+void run_stall_probe(const helix::config::DaemonConfig& config, double seconds) {
+  std::printf("stall probe: %.0f s reading the clock in a busy loop (no sleep, no system call)\n", seconds);
+  print_load("before");
+  std::fflush(stdout);
+  const int64_t period_ns = config.period_ns();
+  SteadyClock clock;  // final: its reads are direct clock_gettime (vDSO) calls
+  const int64_t end_ns = clock.now_ns() + static_cast<int64_t>(seconds * 1e9);
+  LatencyHistogram gaps;  // only gaps over 10 us: the reads themselves take ~20 ns
+  uint64_t over_100us = 0, over_half_period = 0, over_period = 0;
+  int64_t previous_ns = clock.now_ns();
+  while (previous_ns < end_ns && !g_stop.requested()) {
+    const int64_t now_ns = clock.now_ns();
+    const int64_t gap_ns = now_ns - previous_ns;
+    previous_ns = now_ns;
+    if (gap_ns < 10'000) continue;
+    gaps.record(gap_ns);
+    over_100us += gap_ns > 100'000;
+    over_half_period += gap_ns > period_ns / 2;
+    over_period += gap_ns > period_ns;
+  }
+  std::printf("gaps > 10 us %llu, > 100 us %llu, > half the period %llu, > the period (%.0f us) %llu\n",
+              static_cast<unsigned long long>(gaps.total()), static_cast<unsigned long long>(over_100us),
+              static_cast<unsigned long long>(over_half_period), static_cast<double>(period_ns) * 1e-3,
+              static_cast<unsigned long long>(over_period));
+  print_histogram("gaps > 10us", gaps, true);
+  print_load("after");
+}
+
 void run_controller_loop(const helix::config::DaemonConfig& config, double seconds) {
   CyclingIo io(request_cycle());
   SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
@@ -209,9 +242,11 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "how long to run (each run, with --mode both)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--mode", mode, "loop: the controller loop; baseline: the same loop with no work; both")
+  app.add_option("--mode", mode,
+                 "loop: the controller loop; baseline: the same loop with no work; both: baseline then loop; "
+                 "stall: a busy clock-reading loop (the machine's own stalls); all: stall, baseline, loop")
       ->capture_default_str()
-      ->check(CLI::IsMember({"loop", "baseline", "both"}));
+      ->check(CLI::IsMember({"loop", "baseline", "both", "stall", "all"}));
   app.add_option("--spin-margin-us", spin_margin_us, "override the config's spin_margin_us (0: sleep to the deadline)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -224,9 +259,12 @@ int main(int argc, char** argv) {
       config.spin_margin_us = spin_margin_us;
     }
     std::signal(SIGINT, on_signal);
-    if (mode != "loop") run_baseline(config, seconds);
-    if (mode == "both") std::printf("\n");
-    if (mode != "baseline") run_controller_loop(config, seconds);
+    const bool all = mode == "all";
+    if (all || mode == "stall") run_stall_probe(config, seconds);
+    if (all) std::printf("\n");
+    if (all || mode == "both" || mode == "baseline") run_baseline(config, seconds);
+    if (all || mode == "both") std::printf("\n");
+    if (all || mode == "both" || mode == "loop") run_controller_loop(config, seconds);
     return 0;
   } catch (const helix::InputError& e) {
     std::fprintf(stderr, "bench_loop: %s\n", e.what());
