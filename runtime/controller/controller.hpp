@@ -111,6 +111,7 @@ class Controller {
   JointVector<N> a_motion_;  // accelerations the generators plan with
   JointVector<N> a_point_;   // move_point's per-tick acceleration box
   double dt_;
+  double reach_m_;  // the tool origin is never farther from the base (any q): goals beyond are refused
   int status_every_ticks_;
   int64_t stale_limit_ticks_;
 

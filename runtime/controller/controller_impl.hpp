@@ -9,6 +9,7 @@
 #include "controller/controller.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/kinematics/reach.hpp"
 
 namespace helix::runtime {
 
@@ -51,6 +52,7 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
                                            config.use_acceleration_limits, config.acceleration_fraction),
                 1.0 / config.rate_hz),
       dt_(1.0 / config.rate_hz),
+      reach_m_(reach_radius_m(model_)),
       status_every_ticks_(std::max(1, static_cast<int>(std::lround(config.rate_hz / config.status_rate_hz)))),
       stale_limit_ticks_(std::max<int64_t>(1, std::llround(config.stale_state_timeout_s * config.rate_hz))),
       ik_newton_(model_inside_margin_, detail::ik_options(config)),
@@ -174,7 +176,7 @@ template <int N>
 void Controller<N>::handle_request(const MotionRequest& request) {
   Reason reason{};
   const JointLimits<N>& l = enforcer_.limits();
-  if (!validate_request<N>(request, l.q_min_rad, l.q_max_rad, tip_position(enforcer_.last_q()), reason)) {
+  if (!validate_request<N>(request, l.q_min_rad, l.q_max_rad, tip_position(enforcer_.last_q()), reach_m_, reason)) {
     reply(request.id, ReplyKind::kRejected, &reason);
     return;
   }

@@ -33,11 +33,21 @@ inline double wall_distance(const Wall& w, const Vec3& p) {
 
 inline constexpr double kWallTolerance_m = 1e-9;
 
+// A goal position farther from the base origin than the arm's reach (kinematics/reach.hpp):
+// no IK or QP run can get there, so it is refused before one starts.
+inline bool within_reach(const char* what, const Vec3& p, double reach_m, Reason& reason) {
+  if (p.norm() <= reach_m) return true;
+  set_reason(reason, "%s (%.6g, %.6g, %.6g) is %.6g m from the base, beyond the arm's reach of %.4g m", what, p.x(),
+             p.y(), p.z(), p.norm(), reach_m);
+  return false;
+}
+
 // Checks the fields of `request` that its kind uses. q_min/q_max are the enforcer's limits
-// (margin applied); tip_position is where the tool tip is now (for the wall check).
+// (margin applied); tip_position is where the tool tip is now (for the wall check); reach_m
+// bounds the tool origin's distance from the base for any q.
 template <int N>
 bool validate_request(const MotionRequest& request, const JointVector<N>& q_min, const JointVector<N>& q_max,
-                      const Vec3& tip_position, Reason& reason) {
+                      const Vec3& tip_position, double reach_m, Reason& reason) {
   if (request.id == 0) {
     set_reason(reason, "request id 0 is reserved (means \"no request\")");
     return false;
@@ -94,7 +104,7 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
         set_reason(reason, "T_target is not a rigid transform (R must be orthonormal with det +1, last row 0 0 0 1)");
         return false;
       }
-      return true;
+      return within_reach("T_target's position", T.topRightCorner<3, 1>(), reach_m, reason);
     }
     case RequestKind::kMovePoint: {
       for (int k = 0; k < 3; ++k) {
@@ -102,6 +112,9 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
           set_reason(reason, "p_goal[%d] is not a finite number", k);
           return false;
         }
+      }
+      if (!within_reach("p_goal", Vec3(request.p_goal[0], request.p_goal[1], request.p_goal[2]), reach_m, reason)) {
+        return false;
       }
       if (request.wall_count > kMaxWalls) {
         set_reason(reason, "%u walls: at most %d", static_cast<unsigned>(request.wall_count), kMaxWalls);

@@ -1,5 +1,5 @@
-// The Panda model of config/panda.yaml and the seed's joint configurations, shared by the
-// kinematics tests.
+// The Panda model of config/panda.yaml, the seed's joint configurations and a 4-joint arm with
+// what the Panda lacks, shared by the kinematics tests.
 #pragma once
 
 #include <numbers>
@@ -7,6 +7,8 @@
 
 #include "config/robot_model_loader.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/kinematics/lie_group.hpp"
+#include "helix/kinematics/robot_description.hpp"
 
 namespace helix::test {
 
@@ -40,5 +42,37 @@ inline Q7 random_configuration(std::mt19937_64& rng, const ArmModel<7>& model) {
 }
 
 inline constexpr int kRandomConfigurations = 10000;
+
+// An arm the Panda does not cover: a prismatic joint, an axis along x (the other branch of
+// the frame construction), an axis not through the origin, and a tool turned off every axis.
+inline RobotDescription mixed_arm() {
+  RobotDescription robot;
+  robot.source = "mixed_arm";
+  robot.name = "mixed";
+  auto joint = [](bool revolute, Twist S) {
+    JointDescription j;
+    j.revolute = revolute;
+    j.screw_space = S;
+    j.q_min_rad = -3.0;
+    j.q_max_rad = 3.0;
+    j.v_max_rad_s = 1.0;
+    return j;
+  };
+  const Vec3 w_x = Vec3::UnitX();
+  const Vec3 w_tilted = Vec3(0.3, -0.5, 0.8).normalized();
+  const Vec3 point(0.2, -0.1, 0.4);
+  Twist S1, S2, S3, S4;
+  S1 << 0, 0, 1, 0, 0, 0;
+  S2 << 0, 0, 0, Vec3(0.6, 0.0, 0.8);
+  S3 << w_x, -w_x.cross(point);
+  S4 << w_tilted, -w_tilted.cross(Vec3(-0.3, 0.5, 1.1));
+  robot.joints = {joint(true, S1), joint(false, S2), joint(true, S3), joint(true, S4)};
+  ToolDescription tool;
+  tool.name = "tool";
+  tool.M_home = make_transform(exp3(Vec3(0.4, -1.1, 0.7)), Vec3(0.5, 0.2, 1.3));
+  robot.tools = {tool};
+  robot.default_tool = "tool";
+  return robot;
+}
 
 }  // namespace helix::test

@@ -52,40 +52,8 @@ TEST(FactoredChain, HomeIsM) {
   EXPECT_LT((fk(test::panda("cylinder"), Q7(Q7::Zero())) - test::panda("cylinder").M_home).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-// An arm the Panda does not cover: a prismatic joint, an axis along x (the other branch of
-// the frame construction), an axis not through the origin, and a tool turned off every axis.
-RobotDescription mixed_arm() {
-  RobotDescription robot;
-  robot.source = "mixed_arm";
-  robot.name = "mixed";
-  auto joint = [](bool revolute, Twist S) {
-    JointDescription j;
-    j.revolute = revolute;
-    j.screw_space = S;
-    j.q_min_rad = -3.0;
-    j.q_max_rad = 3.0;
-    j.v_max_rad_s = 1.0;
-    return j;
-  };
-  const Vec3 w_x = Vec3::UnitX();
-  const Vec3 w_tilted = Vec3(0.3, -0.5, 0.8).normalized();
-  const Vec3 point(0.2, -0.1, 0.4);
-  Twist S1, S2, S3, S4;
-  S1 << 0, 0, 1, 0, 0, 0;
-  S2 << 0, 0, 0, Vec3(0.6, 0.0, 0.8);
-  S3 << w_x, -w_x.cross(point);
-  S4 << w_tilted, -w_tilted.cross(Vec3(-0.3, 0.5, 1.1));
-  robot.joints = {joint(true, S1), joint(false, S2), joint(true, S3), joint(true, S4)};
-  ToolDescription tool;
-  tool.name = "tool";
-  tool.M_home = make_transform(exp3(Vec3(0.4, -1.1, 0.7)), Vec3(0.5, 0.2, 1.3));
-  robot.tools = {tool};
-  robot.default_tool = "tool";
-  return robot;
-}
-
 TEST(FactoredChain, PrismaticAndGeneralAxesEqualPoe) {
-  const ArmModel<4> model = make_arm_model<4>(mixed_arm());
+  const ArmModel<4> model = make_arm_model<4>(test::mixed_arm());
   EXPECT_TRUE(model.chain.prismatic[1]);
   EXPECT_FALSE(model.chain.prismatic[0]);
   std::mt19937_64 rng(63);

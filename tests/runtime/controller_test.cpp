@@ -449,6 +449,13 @@ TEST(Controller, BadRequestsAreRejectedWithTheirReason) {
   MotionRequest point = simple(11, RequestKind::kMovePoint);
   point.p_goal = {0.5, 0.0, nan};
   add(point);
+  point.id = 12;
+  point.p_goal = {3.0, 0.0, 0.4};  // 3 m away: beyond any Panda pose (reach bound 1.42 m)
+  add(point);
+  pose.id = 13;
+  pose.T_target[7] = 0.0;
+  pose.T_target[3] = std::numeric_limits<double>::max();
+  add(pose);
   std::vector<std::pair<uint32_t, std::string>> expected = {
       {1, "q_target[4] is not a finite number"},
       {2, "wrong joint count: q_target has 6 values, the arm has 7 joints"},
@@ -461,6 +468,8 @@ TEST(Controller, BadRequestsAreRejectedWithTheirReason) {
       {9, "T_target[1][3] is not a finite number"},
       {10, "unknown request kind 42"},
       {0, "request id 0 is reserved"},
+      {12, "p_goal (3, 0, 0.4) is 3.02655 m from the base, beyond the arm's reach of 1.421 m"},
+      {13, "T_target's position (1.79769e+308, 0, 0.5) is inf m from the base, beyond the arm's reach of 1.421 m"},
   };
   Session s(shipped_config(), script, 200);
   s.run();
