@@ -34,6 +34,16 @@
           <transport_id>helix_udp_loopback</transport_id>
         </userTransports>
         <builtin>
+          <!-- Announce this participant every 250 ms, not Fast DDS's 3 s: a new participant
+               (helixctl) learns of helixd only from helixd's next announcement (2.9.1 does not
+               answer a new participant at once), so with 3 s a helixctl waited 0-3 s for its
+               first match (2.3-2.8 s in 4 of 6 runs); with 250 ms at most 0.18 s in 8 runs. -->
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>250000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator>
               <udpv4>

@@ -51,7 +51,8 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(par
       "the controller_status writer");
   reply_writer_ = checked(
       publisher.create_datawriter(&participant_.topic<msg::MotionReplyPubSubType>("motion_reply"),
-                                  reply_writer_qos()),
+                                  reply_writer_qos(), &reply_readers_,
+                                  fdds::StatusMask::publication_matched()),
       "the motion_reply writer");
   request_reader_ = checked(participant_.subscriber().create_datareader(
                                 &participant_.topic<msg::MotionRequestPubSubType>("motion_request"),
@@ -64,6 +65,7 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(par
 
 DdsControllerIo::~DdsControllerIo() {
   request_reader_->set_listener(nullptr);
+  reply_writer_->set_listener(nullptr);
   wake_target_.store(nullptr, std::memory_order_release);
   thread_->stop();
   auto& publisher = participant_.publisher();
@@ -141,19 +143,58 @@ void DdsControllerIo::forward_loop_samples() {
   while (reply_queue_.pop(reply)) write_reply(reply);
 }
 
+void DdsControllerIo::admit(const msg::MotionRequest& wire) {
+  runtime::MotionRequest request;
+  Reason why{};
+  if (!from_idl(wire, request, why)) {
+    reject(wire.id(), why);
+  } else if (!request_queue_.push(request)) {
+    reject(request.id, queue_full_);
+  }
+}
+
+void DdsControllerIo::park(const msg::MotionRequest& wire, const MatchedReaders::GuidPrefix& client) {
+  parked_[parked_count_++] = {wire, client, std::chrono::steady_clock::now()};
+}
+
+bool DdsControllerIo::parked_from(const MatchedReaders::GuidPrefix& client) const {
+  for (size_t i = 0; i < parked_count_; ++i) {
+    if (parked_[i].client == client) return true;
+  }
+  return false;
+}
+
+void DdsControllerIo::release_parked() {
+  const auto now = std::chrono::steady_clock::now();
+  size_t kept = 0;
+  for (size_t i = 0; i < parked_count_; ++i) {
+    Parked& p = parked_[i];
+    if (reply_readers_.has_reader_of(p.client) || now - p.since >= kMatchWait) {
+      admit(p.wire);
+    } else {
+      if (kept != i) parked_[kept] = p;
+      ++kept;
+    }
+  }
+  parked_count_ = kept;
+}
+
 bool DdsControllerIo::take_requests(int at_most) {
+  if (parked_count_ > 0) release_parked();
   fdds::SampleInfo info;
   for (int taken = 0; taken < at_most; ++taken) {
     if (request_reader_->take_next_sample(&request_msg_, &info) != ReturnCode_t::RETCODE_OK) {
       return false;
     }
     if (!info.valid_data) continue;
-    runtime::MotionRequest request;
-    Reason why{};
-    if (!from_idl(request_msg_, request, why)) {
-      reject(request_msg_.id(), why);
-    } else if (!request_queue_.push(request)) {
-      reject(request.id, queue_full_);
+    // A client's requests stay in order: behind its parked ones, or parked while its reply
+    // reader is unmatched. With no room left to park, taken anyway.
+    const MatchedReaders::GuidPrefix& client = info.sample_identity.writer_guid().guidPrefix;
+    const bool wait = parked_from(client) || !reply_readers_.has_reader_of(client);
+    if (wait && parked_count_ < kParkedCapacity) {
+      park(request_msg_, client);
+    } else {
+      admit(request_msg_);
     }
   }
   return true;

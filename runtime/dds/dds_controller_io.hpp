@@ -7,12 +7,17 @@
 // loop; the DDS thread takes them in small batches between forwarding the loop's replies, so a
 // flood never starves those either. Every request taken gets its first reply either from here
 // (rejected, with the reason) or from the controller (accepted, or rejected with the reason).
+// Replies are volatile, so a request whose client's reply reader the reply writer has not yet
+// matched waits (parked, in arrival order, at most kMatchWait) until it has: otherwise its
+// replies could be written before the client can receive them.
 //
 // Topics, under the participant's prefix: joint_state, joint_command (every tick),
 // controller_status, motion_reply (written here); motion_request (read here).
 #pragma once
 
+#include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 
@@ -20,6 +25,7 @@
 #include "dds/bridge_queues.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_participant.hpp"
+#include "dds/matched_readers.hpp"
 #include "dds/pump_thread.hpp"
 
 namespace helix::dds {
@@ -31,6 +37,11 @@ class DdsControllerIo final : public runtime::ControllerIo {
   static constexpr size_t kStreamQueueCapacity = 64;  // joint_state, joint_command
   static constexpr size_t kReplyQueueCapacity = 256;
   static constexpr size_t kStatusQueueCapacity = 8;
+  // Requests from clients whose reply reader is not matched yet; more are taken at once.
+  static constexpr size_t kParkedCapacity = 32;
+  // How long a parked request waits for its client's reply reader before it is taken anyway
+  // (a client without one, or one Fast DDS never matches, is still served).
+  static constexpr std::chrono::milliseconds kMatchWait{2000};
 
   // Set-up: creates the writers, the reader and the DDS thread; throws InputError.
   explicit DdsControllerIo(DdsParticipant& participant);
@@ -63,6 +74,12 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Takes up to at_most requests into the loop's queue, rejecting what does not fit; true if
   // it took that many (more may be waiting).
   bool take_requests(int at_most);
+  // A wire request whose client can be answered: into the loop's queue, or rejected.
+  void admit(const msg::MotionRequest& wire);
+  void park(const msg::MotionRequest& wire, const MatchedReaders::GuidPrefix& client);
+  bool parked_from(const MatchedReaders::GuidPrefix& client) const;
+  // Admits the parked requests whose client is now matched or that waited kMatchWait.
+  void release_parked();
   void reject(uint32_t request_id, const Reason& reason);
   void write_reply(const runtime::MotionReply& reply);
 
@@ -83,14 +100,22 @@ class DdsControllerIo final : public runtime::ControllerIo {
   msg::MotionReply reply_msg_;
   msg::MotionRequest request_msg_;
   Reason queue_full_{};  // the rejection of a request the loop's queue has no room for
+  struct Parked {
+    msg::MotionRequest wire;
+    MatchedReaders::GuidPrefix client;
+    std::chrono::steady_clock::time_point since;
+  };
+  std::array<Parked, kParkedCapacity> parked_{};  // oldest first
+  size_t parked_count_ = 0;
 
   fdds::DataWriter* state_writer_ = nullptr;
   fdds::DataWriter* command_writer_ = nullptr;
   fdds::DataWriter* status_writer_ = nullptr;
   fdds::DataWriter* reply_writer_ = nullptr;
   fdds::DataReader* request_reader_ = nullptr;
-  std::atomic<PumpThread*> wake_target_{nullptr};  // what the reader's listener wakes
+  std::atomic<PumpThread*> wake_target_{nullptr};  // what the listeners wake
   WakeOnData request_listener_{wake_target_};
+  MatchedReaders reply_readers_{wake_target_};
   std::unique_ptr<PumpThread> thread_;  // last: started when everything else exists
 };
 

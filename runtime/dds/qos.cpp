@@ -75,8 +75,12 @@ Shape request_shape(int samples) {
 // KEEP_LAST, not KEEP_ALL: a KEEP_ALL writer would block the daemon's DDS thread (and so the
 // loop's replies to everyone) on the slowest client, and a full KEEP_ALL reader loses what it
 // refuses anyway. With these depths a client loses a reply only if it falls thousands behind.
+// VOLATILE: a new client needs none of the replies written before it came (after a flood,
+// fetching the 16384 of them through NACK repair took 1.6-1.7 s before its own reply); helixd
+// answers a request only once its reply writer has matched the client's reader
+// (DdsControllerIo), which is what transient-local used to cover.
 Shape reply_shape(int samples) {
-  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
           samples, PREALLOCATED_WITH_REALLOC_MEMORY_MODE};  // the reason is a string
 }
 

@@ -17,13 +17,13 @@ namespace fdds = eprosima::fastdds::dds;
 // Requests one client may have written that the daemon has not yet acknowledged; a write
 // beyond that blocks for kRequestBlockingTime, then fails (DdsClient: kQueueFull).
 inline constexpr int kRequestWriterHistory = 1024;
-// Replies the daemon keeps: for readers that match late (helixctl may send its request before
-// the daemon's reply writer has discovered helixctl's reader) and for readers that lag. 4096
-// lost replies to a CPU-starved client under a sustained flood (2 x 20000 requests) on the
-// loaded 2-core build machine; 16384 (a few MB) did not in the runs that followed.
+// Replies the daemon keeps for readers that lag (a reliable writer repairs from its history).
+// 4096 lost replies to a CPU-starved client under a sustained flood (2 x 20000 requests) on
+// the loaded 2-core build machine; 16384 (a few MB) did not in the runs that followed. The
+// history is volatile: a reader that matches later gets none of it.
 inline constexpr int kReplyHistoryDepth = 16384;
 // A client's unread replies (every client's replies arrive at every client that sent a
-// request); twice the daemon's history, so a late-matching reader keeps all of it.
+// request); twice the daemon's history.
 inline constexpr int kReplyReaderHistory = 2 * kReplyHistoryDepth;
 
 // joint_state, joint_command, controller_status: the newest sample is the only one that matters.
@@ -36,8 +36,8 @@ fdds::DataReaderQos stream_reader_qos(int depth = 1);
 fdds::DataWriterQos request_writer_qos();
 fdds::DataReaderQos request_reader_qos();
 
-// motion_reply: reliable and transient-local, so a client that matched late still gets its
-// reply; KEEP_LAST kReplyHistoryDepth / kReplyReaderHistory.
+// motion_reply: reliable and volatile (helixd answers a request only once it has matched the
+// client's reply reader, see DdsControllerIo); KEEP_LAST kReplyHistoryDepth / kReplyReaderHistory.
 fdds::DataWriterQos reply_writer_qos();
 fdds::DataReaderQos reply_reader_qos();
 

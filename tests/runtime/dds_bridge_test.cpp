@@ -500,6 +500,40 @@ TEST(DdsControllerIo, MalformedRequestsAreRejectedByTheBridgeWithAReason) {
   client_side.publisher().delete_datawriter(raw);
 }
 
+// Replies are volatile, so the bridge takes a request only once its reply writer has matched
+// a reader of the asking participant, or after DdsControllerIo::kMatchWait: a participant
+// with a request writer and no reply reader at all is still served, its requests in order.
+TEST(DdsControllerIo, ARequestFromAClientWithoutAReplyReaderIsStillTakenInOrder) {
+  const DdsSettings settings = dds_test_settings(158, "t158");
+  DdsParticipant daemon_side(settings, "daemon");
+  DdsControllerIo io(daemon_side);  // the test thread is its loop: the requests' one consumer
+  DdsParticipant writer_side(settings, "writer-only");
+  fdds::DataWriter* raw = writer_side.publisher().create_datawriter(
+      &writer_side.topic<msg::MotionRequestPubSubType>("motion_request"), request_writer_qos());
+  ASSERT_NE(raw, nullptr);
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
+    raw->get_publication_matched_status(matched);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(matched.current_count, 0);
+  constexpr uint32_t kRequests = 3;
+  for (uint32_t id = 301; id < 301 + kRequests; ++id) {
+    msg::MotionRequest wire;
+    to_idl(move_joints_request(id), wire);
+    ASSERT_TRUE(raw->write(&wire));
+  }
+  MotionRequest request;
+  std::vector<uint32_t> taken;
+  EXPECT_TRUE(eventually([&] {
+    while (io.poll_request(request)) taken.push_back(request.id);
+    return taken.size() >= kRequests;
+  }));
+  EXPECT_EQ(taken, (std::vector<uint32_t>{301, 302, 303}));
+  EXPECT_EQ(io.rejected_requests(), 0u);
+  writer_side.publisher().delete_datawriter(raw);
+}
+
 // A loop that takes nothing for a while: exactly the queue's capacity waits, every other
 // request is rejected at once with "request queue full"; once the loop takes requests again
 // it gets exactly the queued ones.

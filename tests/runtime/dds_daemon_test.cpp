@@ -9,11 +9,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -323,8 +325,27 @@ struct FloodClient {
   uint32_t rejected = 0;
   uint32_t rejected_busy = 0;             // "busy, request queue full (capacity 16)"
   uint32_t empty_reasons = 0;
+  std::vector<std::chrono::steady_clock::time_point> written_at;  // by index
+  std::vector<double> first_reply_delay_s;  // first reply's arrival - its write, in arrival order
+  std::chrono::steady_clock::time_point last_write{};
+  std::chrono::steady_clock::time_point last_first_reply{};
   std::atomic<bool> writing{true};
 };
+
+// The flood's size and reply bound, from the environment for experiments (a sustained
+// 2 x 20000 flood: HELIX_FLOOD_REQUESTS=20000); CI runs the defaults.
+uint32_t flood_setting(const char* name, uint32_t fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return fallback;
+  const unsigned long value = std::strtoul(text, nullptr, 10);
+  return value > 0 && value <= 1000000 ? static_cast<uint32_t>(value) : fallback;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(p * static_cast<double>(values.size() - 1))];
+}
 
 // Two clients each write 2000 requests at 10 kHz (every 100 us on absolute deadlines; the
 // writes block when flow control holds them, so the rate is an upper bound). Every 8th is a
@@ -334,6 +355,9 @@ struct FloodClient {
 // so none is missing; the loop kept ticking (at least half the ticks its rate gives over the
 // flood: the count and the overruns are printed, not asserted as timing); the bridge rejected
 // with "busy" when its 16-deep queue was full; helixd survives and serves a move afterwards.
+// Printed too: how late the first replies came, and how long a new helixctl status, hold and
+// move-joints take after the flood. HELIX_FLOOD_REQUESTS / HELIX_FLOOD_REPLY_BOUND_S scale it
+// for experiments (2 x 20000 can fill the daemon's request reader: refused_requests > 0).
 TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   Daemon daemon(163, "t163");
   ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
@@ -345,8 +369,9 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   BridgeCounters counters;
 
   constexpr int kClients = 2;
-  constexpr uint32_t kPerClient = 2000;
-  constexpr auto kReplyBound = std::chrono::seconds(20);  // after the client's last write
+  const uint32_t kPerClient = flood_setting("HELIX_FLOOD_REQUESTS", 2000);
+  // After the client's last write.
+  const auto kReplyBound = std::chrono::seconds(flood_setting("HELIX_FLOOD_REPLY_BOUND_S", 20));
   std::array<FloodClient, kClients> clients;
   for (int c = 0; c < kClients; ++c) {
     FloodClient& fc = clients[c];
@@ -357,13 +382,15 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
     fc.sent.assign(kPerClient, SendStatus::kFailed);
     fc.first_replies.assign(kPerClient, 0);
     fc.later_replies.assign(kPerClient, 0);
+    fc.written_at.assign(kPerClient, {});
+    fc.first_reply_delay_s.reserve(kPerClient);
     ASSERT_TRUE(fc.client->wait_for_daemon(kDiscoveryTimeout));
   }
   ASSERT_TRUE(observer.next_status(before, counters_before, Seconds(20)));
   const auto flood_start = std::chrono::steady_clock::now();
   std::vector<std::thread> threads;
   for (FloodClient& fc : clients) {
-    threads.emplace_back([&fc] {  // writer
+    threads.emplace_back([&fc, kPerClient] {  // writer
       MotionRequest hold;
       hold.kind = runtime::RequestKind::kHold;
       MotionRequest bad;
@@ -375,30 +402,37 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
       for (uint32_t i = 0; i < kPerClient; ++i) {
         MotionRequest& request = i % 8 == 7 ? bad : hold;
         request.id = fc.base + i + 1;
+        fc.written_at[i] = std::chrono::steady_clock::now();
         fc.sent[i] = fc.client->send(request);
         next += std::chrono::microseconds(100);
         std::this_thread::sleep_until(next);
       }
+      fc.last_write = std::chrono::steady_clock::now();
       fc.writing.store(false);
     });
-    threads.emplace_back([&fc, kReplyBound] {  // reply reader
+    threads.emplace_back([&fc, kReplyBound, kPerClient] {  // reply reader
       MotionReply reply;
       uint32_t answered = 0;
+      uint32_t written = 0;
       std::chrono::steady_clock::time_point deadline{};
       while (true) {
         if (!fc.writing.load()) {
-          if (deadline == std::chrono::steady_clock::time_point{}) {
+          if (deadline == std::chrono::steady_clock::time_point{}) {  // the writes are final
             deadline = std::chrono::steady_clock::now() + kReplyBound;
+            for (SendStatus s : fc.sent) written += s == SendStatus::kWritten ? 1 : 0;
           }
-          uint32_t written = 0;
-          for (SendStatus s : fc.sent) written += s == SendStatus::kWritten ? 1 : 0;
           if (answered >= written || std::chrono::steady_clock::now() > deadline) break;
         }
         if (!fc.client->next_reply(reply, Seconds(0.05))) continue;
         const uint32_t index = reply.request_id - fc.base - 1;
         if (reply.request_id <= fc.base || index >= kPerClient) continue;  // the other's
         if (reply.kind == ReplyKind::kAccepted || reply.kind == ReplyKind::kRejected) {
-          if (fc.first_replies[index]++ == 0) ++answered;
+          if (fc.first_replies[index]++ == 0) {
+            ++answered;
+            fc.last_first_reply = std::chrono::steady_clock::now();
+            fc.first_reply_delay_s.push_back(
+                Seconds(fc.last_first_reply - fc.written_at[index]).count());
+          }
           if (reply.kind == ReplyKind::kAccepted) {
             ++fc.accepted;
           } else {
@@ -454,6 +488,17 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
         "completed/failed; %u missing, %u duplicated; Fast DDS reports %d replies lost\n",
         c, kPerClient, written, queue_full + failed, queue_full, failed, fc.accepted,
         fc.rejected, fc.rejected_busy, completed, missing, duplicated, fc.client->replies_lost());
+    const double writing_s = Seconds(fc.last_write - flood_start).count();
+    const double last_reply_after_s =
+        fc.last_first_reply == std::chrono::steady_clock::time_point{}
+            ? 0.0
+            : Seconds(fc.last_first_reply - fc.last_write).count();
+    std::printf(
+        "flood client %d: writing took %.2f s; first reply after its write: p50 %.3f s, p99 "
+        "%.3f s, max %.3f s; last first reply %.3f s after the last write\n",
+        c, writing_s, percentile(fc.first_reply_delay_s, 0.5),
+        percentile(fc.first_reply_delay_s, 0.99), percentile(fc.first_reply_delay_s, 1.0),
+        last_reply_after_s);
     EXPECT_EQ(written + queue_full + failed, kPerClient);
     EXPECT_EQ(failed, 0u);  // a full queue is the only error a flood may cause
     EXPECT_GT(written, 0u);
@@ -480,10 +525,19 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   EXPECT_GT(counters.rejected_requests, counters_before.rejected_requests);  // bounded queue
   EXPECT_EQ(counters.refused_requests, counters_before.refused_requests);  // the reader never filled
   EXPECT_TRUE(daemon.running());
-  // A new helixctl matches late: the daemon's transient-local reply history (the flood's
-  // replies) reaches it before its own reply does. Printed: how long that makes it take.
-  const auto ctl_start = std::chrono::steady_clock::now();
-  const CommandResult r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
+  // Printed, not asserted (timing): how long a new helixctl takes right after the flood.
+  auto ctl_start = std::chrono::steady_clock::now();
+  CommandResult r = run(daemon.ctl("status"));
+  std::printf("helixctl status after the flood: %.2f s\n",
+              Seconds(std::chrono::steady_clock::now() - ctl_start).count());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  ctl_start = std::chrono::steady_clock::now();
+  r = run(daemon.ctl("hold"));
+  std::printf("helixctl hold after the flood: %.2f s\n",
+              Seconds(std::chrono::steady_clock::now() - ctl_start).count());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  ctl_start = std::chrono::steady_clock::now();
+  r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
   std::printf("helixctl move-joints after the flood: %.2f s\n",
               Seconds(std::chrono::steady_clock::now() - ctl_start).count());
   EXPECT_EQ(r.exit_code, 0) << r.output;
