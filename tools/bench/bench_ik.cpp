@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
     options.time_budget_us = kBudgetUs;
     options.budget_in_thread_cpu_time = true;
     IkBest<kN> solver(model, options);
-    rows.push_back(run("helix best", model, targets, [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
+    rows.push_back(
+        run("helix best", model, targets, [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
   IkOptions as_they_are;
   as_they_are.tolerance = 1e-6;
@@ -172,12 +173,12 @@ int main(int argc, char** argv) {
   {
     IkNewton<kN> solver(model, as_they_are);
     rows.push_back(run("helix newton (seed 1.6)", model, targets,
-                      [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
+                       [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
   {
     IkDls<kN> solver(model, as_they_are);
     rows.push_back(run("helix dls (seed 1.17)", model, targets,
-                      [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
+                       [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
 
   bench::KdlIkSettings kdl_settings;

@@ -57,7 +57,9 @@ KDL::Chain make_z_chain(const ArmModel<N>& model) {
   const std::array<Mat4, N + 1> frames = z_chain_frames(model);
   KDL::Chain chain;
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(frames[0])));
-  for (size_t i = 1; i < frames.size(); ++i) chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), to_kdl(frames[i])));
+  for (size_t i = 1; i < frames.size(); ++i) {
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), to_kdl(frames[i])));
+  }
   return chain;
 }
 

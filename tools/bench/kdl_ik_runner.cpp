@@ -22,7 +22,9 @@ KDL::Frame to_kdl(const RowMajorPose& T) {
 
 // The same chain as kdl_chain.hpp's make_z_chain.
 KDL::Chain make_z_chain(const std::vector<RowMajorPose>& frames) {
-  if (frames.size() < 2) throw std::invalid_argument("kdl_ik_runner: the z chain needs a base frame and a joint");
+  if (frames.size() < 2) {
+    throw std::invalid_argument("kdl_ik_runner: the z chain needs a base frame and a joint");
+  }
   KDL::Chain chain;
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(frames[0])));
   for (std::size_t i = 1; i < frames.size(); ++i) {
@@ -32,7 +34,9 @@ KDL::Chain make_z_chain(const std::vector<RowMajorPose>& frames) {
 }
 
 KDL::JntArray to_kdl(const std::vector<double>& q, std::size_t n, const char* what) {
-  if (q.size() != n) throw std::invalid_argument(std::string("kdl_ik_runner: ") + what + " has the wrong size");
+  if (q.size() != n) {
+    throw std::invalid_argument(std::string("kdl_ik_runner: ") + what + " has the wrong size");
+  }
   KDL::JntArray out(static_cast<unsigned>(n));
   for (std::size_t i = 0; i < n; ++i) out(static_cast<unsigned>(i)) = q[i];
   return out;
