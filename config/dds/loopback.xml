@@ -19,6 +19,12 @@
       <transport_descriptor>
         <transport_id>helix_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <!-- 4 MB receive buffers (the kernel caps them at net.core.rmem_max: 4 MB on the
+             build VM, 208 KB on a stock kernel). With the default a flooded reader's socket
+             dropped ~18% of the datagrams (RcvbufErrors), NACK repair fell behind and in 1 of
+             6 runs of 2 x 20000 requests the reply history overwrote 10061 replies a client had
+             not acknowledged; with 4 MB: 0 lost in 9 runs. -->
+        <receiveBufferSize>4194304</receiveBufferSize>
         <maxInitialPeersRange>16</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
