@@ -32,11 +32,13 @@ if(HELIX_NATIVE_ARCH)
   # 105593). Measured gain from it: the seven sin/cos pairs in 28 instead of 34 ns; not worth
   # silencing those warnings for. AVX2 and FMA are what the hot path is written for.
   add_compile_options(-march=native -mno-avx512f)
-  # Keep Eigen's heap and member alignment at the 16 bytes of Debian's generic builds of
-  # Eigen-using libraries (KDL, for the benchmarks): with AVX Eigen would use 32, and memory
-  # one side aligns by hand the other frees as plain malloc (bench_ik aborted with "double
-  # free or corruption"). Eigen then uses unaligned AVX loads; simd_frame.hpp's own vectors
-  # keep their natural 32-byte alignment.
+  # Keep the alignment of Eigen's fixed-size members at the 16 bytes of Debian's generic builds
+  # of Eigen-using libraries (KDL, for the benchmarks), so structs shared with them have one
+  # layout; Eigen then uses unaligned AVX loads, and simd_frame.hpp's own vectors keep their
+  # natural 32 bytes. Eigen's heap alignment (EIGEN_DEFAULT_ALIGN_BYTES) stays 32 under AVX
+  # all the same, so an executable that also links a generic Eigen-using library must not
+  # export its own aligned_malloc (bench_ik's "double free": libkdl bound to the native copy
+  # and freed its offset pointers): tools/bench builds those executables with hidden symbols.
   add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12 reports Eigen's 256-bit packet loads on 3-vectors as out of bounds, from code

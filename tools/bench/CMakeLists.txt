@@ -25,6 +25,8 @@ add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE helix::kinematics helix::config benchmark::benchmark ${orocos_kdl_LIBRARIES})
 target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(bench_kinematics PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
+# Hidden for the same reason as bench_ik: libkdl must keep its own copies of Eigen's functions.
+set_target_properties(bench_kinematics PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # One QP step of the chapter 3 controller (d): mean and p99.
 add_executable(bench_qp_step bench_qp_step.cpp)
