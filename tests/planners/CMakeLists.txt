@@ -1,5 +1,5 @@
 helix_add_test(test_qp_solver
-  SOURCES test_qp_solver.cpp
+  SOURCES test_qp_solver.cpp test_box_qp.cpp
   LIBS helix::planners)
 helix_add_test(test_tool_tip_controller
   SOURCES test_tool_tip_controller.cpp

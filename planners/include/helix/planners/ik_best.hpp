@@ -1,6 +1,6 @@
 // `best`: the IK solver for arbitrary target poses, the one helix uses.
 //
-// Each iteration is one bounded Levenberg-Marquardt step solved as a box QP (qp_solver.hpp):
+// Each iteration is one bounded Levenberg-Marquardt step solved as a box QP (box_qp.hpp):
 //   minimize 0.5 |J dq - e|^2 + 0.5 mu |dq|^2   subject to   q_min - q <= dq <= q_max - q
 // with e = [log(R_sd R_sb^T); p_sd - p_sb] (space-frame rotation, positional error of the tool
 // point) and J the matching Jacobian (J_s with its linear rows moved to the tool point). The
@@ -26,7 +26,7 @@
 #include "helix/kinematics/lie_group.hpp"
 #include "helix/planners/ik_result.hpp"
 #include "helix/planners/ik_solver_base.hpp"
-#include "helix/planners/qp_solver.hpp"
+#include "helix/planners/box_qp.hpp"
 
 namespace helix {
 
@@ -52,9 +52,7 @@ class IkBest {
   static constexpr double kMaxDamping = 1e3;  // above this the attempt is stuck: restart
 
   explicit IkBest(const ArmModel<N>& model, const IkBestOptions& options = {})
-      : model_(&model), options_(options) {
-    problem_.reset(N, 0);
-  }
+      : model_(&model), options_(options) {}
 
   IkStatus init(const Mat4& T_sd, const JointVector<N>& q_start) {
     result_ = IkResult<N>{};
@@ -91,11 +89,12 @@ class IkBest {
     JointVector<N> dq = J_.transpose() * Eigen::LLT<Mat6>(A).solve(e_);
     bool step_ok = dq.allFinite();
     if (!step_ok || (dq.array() < lower.array()).any() || (dq.array() > upper.array()).any()) {
-      problem_.set_least_squares(J_, e_, damping_);
-      problem_.lb = lower;
-      problem_.ub = upper;
-      step_ok = qp_.solve_warm(problem_, qp_result_) == QpStatus::kOptimal && qp_result_.x.allFinite();
-      dq = qp_result_.x;
+      Eigen::Matrix<double, N, N> H;
+      H.noalias() = J_.transpose() * J_;
+      H.diagonal().array() += damping_;
+      const BoxQpResult<N> bounded = solve_box_qp<N>(H, JointVector<N>(-(J_.transpose() * e_)), lower, upper);
+      step_ok = bounded.status == BoxQpStatus::kOptimal;
+      dq = bounded.x;
       ++qp_solves_;
     }
 
@@ -118,10 +117,7 @@ class IkBest {
         damping_ = std::max(damping_ * 0.1, kMinDamping);
       }
     }
-    if (!accepted) {
-      damping_ *= 10.0;
-      qp_result_.active_count = 0;  // the warm start belongs to a refused step
-    }
+    if (!accepted) damping_ *= 10.0;
 
     if (accepted) {
       update_best();
@@ -194,8 +190,6 @@ class IkBest {
     error_ = e_.squaredNorm();
     damping_ = kInitialDamping;
     attempt_iterations_ = 0;
-    qp_result_.active_count = 0;
-    qp_result_.x.setZero();
     if (restarts_ == 0) {
       best_error_ = std::numeric_limits<double>::infinity();
     }
@@ -251,9 +245,6 @@ class IkBest {
   const ArmModel<N>* model_;
   IkBestOptions options_;
   IkResult<N> result_;
-  QpSolver<N, 1> qp_;  // no general inequalities (m = 0); capacity 1 keeps Eigen happy
-  QpProblem<N, 1> problem_;
-  QpResult<N, 1> qp_result_;
   Mat4 T_sd_ = Mat4::Identity();
   Mat4 T_sb_ = Mat4::Identity();
   JointVector<N> q_ = JointVector<N>::Zero();
