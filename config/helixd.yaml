@@ -1,9 +1,8 @@
 # helixd: the control daemon's settings. Paths are relative to this file's folder.
 rate_hz: 1000                 # control loop rate
-spin_margin_us: 50            # wake this early and spin to the deadline (0..the period; 0: off).
+spin_margin_us: 50            # wake this early and spin to the deadline (0..half the period; 0: off).
                               # Measured on the 2-core VM: bare-loop wake-up p50 38 -> 0.4 us,
-                              # p99 117 -> 48 us, for 5% of one core. The whole period (1000)
-                              # never sleeps: a core of its own, see the README's loop numbers.
+                              # p99 117 -> 48 us, for 5% of one core.
 robot_model: panda.yaml       # the robot model (panda-fci.yaml: Franka's FCI limits, with acceleration)
 tool: cylinder                # the chapter 3 tool: move_pose targets and move_point goals are for its tip
 backend: simulated            # simulated (in-process arm) | external (a driver over DDS)

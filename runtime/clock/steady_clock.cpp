@@ -28,11 +28,8 @@ void SteadyClock::sleep_until_ns(int64_t deadline_ns) {
   ts.tv_sec = static_cast<time_t>(wake_ns / kNsPerS);
   ts.tv_nsec = static_cast<long>(wake_ns % kNsPerS);
   // A signal (SIGINT for a clean stop) interrupts the sleep; with an absolute deadline the
-  // retry cannot oversleep, and the stop flag is looked at right after this tick. A margin of
-  // the whole period never sleeps: no system call when the wake time has already passed.
-  if (spin_margin_ns_ == 0 || now_ns() < wake_ns) {
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
+  // retry cannot oversleep, and the stop flag is looked at right after this tick.
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
   if (spin_margin_ns_ > 0) {
     while (now_ns() < deadline_ns) cpu_relax();

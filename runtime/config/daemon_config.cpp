@@ -124,10 +124,9 @@ DaemonConfig load_daemon_config(const std::string& file) {
   if (root.has("spin_margin_us")) {
     const YamlField f = root["spin_margin_us"];
     c.spin_margin_us = f.as_double();
-    // Up to the whole period: a loop that never sleeps (a core of its own; see helixd.yaml).
-    const double period_us = 1e6 / c.rate_hz;
-    if (!(c.spin_margin_us >= 0.0 && c.spin_margin_us <= period_us)) {
-      f.fail("must be in 0.." + std::to_string(static_cast<int>(period_us)) + " us (the period), got " +
+    const double half_period_us = 0.5e6 / c.rate_hz;
+    if (!(c.spin_margin_us >= 0.0 && c.spin_margin_us <= half_period_us)) {
+      f.fail("must be in 0.." + std::to_string(static_cast<int>(half_period_us)) + " us (half the period), got " +
              f.node().Scalar());
     }
   }

@@ -108,15 +108,6 @@ TEST(SteadyClock, WithASpinMarginItStillNeverWakesEarly) {
   EXPECT_GE(clock.now_ns(), before);
 }
 
-TEST(SteadyClock, AMarginOfThePeriodSpinsTheWholeWayAndNeverWakesEarly) {
-  SteadyClock clock(1'000'000);  // the busy-wait setting at 1 kHz: the wake time has always passed
-  for (int i = 0; i < 5; ++i) {
-    const int64_t deadline = clock.now_ns() + 1'000'000;
-    clock.sleep_until_ns(deadline);
-    EXPECT_GE(clock.now_ns(), deadline);
-  }
-}
-
 // Overruns are told apart: a tick whose compute alone is longer than the period, and a tick
 // that woke late (here: the simulated clock jumps while the loop sleeps) and ran past the next deadline.
 TEST(FixedRateLoop, OverrunsAreSplitIntoComputeAndLateWakeUp) {

@@ -252,8 +252,8 @@ int main(int argc, char** argv) {
   try {
     helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
     if (spin_margin_us >= 0.0) {
-      if (spin_margin_us > 1e6 / config.rate_hz) {
-        std::fprintf(stderr, "bench_loop: --spin-margin-us must be at most the period\n");
+      if (spin_margin_us > 0.5e6 / config.rate_hz) {
+        std::fprintf(stderr, "bench_loop: --spin-margin-us must be at most half the period\n");
         return 2;
       }
       config.spin_margin_us = spin_margin_us;
