@@ -9,8 +9,9 @@
 // combination of the active normals with the wrong sign) proves infeasibility, so
 // "infeasible" is a Farkas certificate, not a guess. Each step solves the equality-
 // constrained KKT system [G N^T; N 0] directly by LU (sizes are tiny, and this is simpler and
-// better conditioned than the classic factor updates), then a final KKT solve on the optimal
-// active set "polishes" x and the multipliers.
+// better conditioned than the classic factor updates), with the active bounds eliminated
+// first (a bound fixes its variable), then a final KKT solve on the optimal active set
+// "polishes" x and the multipliers.
 //
 // Positive semidefinite H (rank-deficient least squares): when the Cholesky factor of H fails or
 // its reciprocal condition estimate is below kDefiniteRatio, the solver runs the proximal-point method on top: it
@@ -292,34 +293,103 @@ class QpSolver {
     return p.A.row(k).head(n_).dot(x.head(n_)) - p.b(k);
   }
 
-  // Writes n_c into column `col` (rows 0..n-1) of K and row `col` (cols 0..n-1).
-  void put_normal(const Problem& p, int c, int col) {
-    K_.block(0, col, n_, 1).setZero();
-    if (c < MaxN) {
-      K_(c, col) = 1.0;
-    } else if (c < 2 * MaxN) {
-      K_(c - MaxN, col) = -1.0;
-    } else {
-      K_.block(0, col, n_, 1) = p.A.row(c - 2 * MaxN).head(n_).transpose();
-    }
-    K_.block(col, 0, 1, n_) = K_.block(0, col, n_, 1).transpose();
-  }
-
   double rhs_bound(const Problem& p, int c) const {
     if (c < MaxN) return p.ub(c);
     if (c < 2 * MaxN) return -p.lb(c - MaxN);
     return p.b(c - 2 * MaxN);
   }
 
-  // Factors K = [G N_A^T; N_A 0] for the current active set.
+  // Factors K = [G N_A^T; N_A 0] for the current active set, with the active bounds eliminated:
+  // a bound fixes its variable, so only the free variables and the active general
+  // inequalities are left ([G_FF N_EF^T; N_EF 0], usually far smaller: the per-tick box of
+  // move_point keeps most variables at a bound), and each bound's multiplier follows from its
+  // variable's row of G x + N^T u = r afterwards. The LU of the full K cost most of a solve.
   void factor(const Problem& p, int count) {
-    const int k = n_ + count;
+    free_count_ = 0;
+    general_count_ = 0;
+    fixed_by_.fill(-1);
+    for (int a = 0; a < count; ++a) {
+      const int c = active_[static_cast<size_t>(a)];
+      if (c < 2 * MaxN) {
+        fixed_by_[static_cast<size_t>(c < MaxN ? c : c - MaxN)] = a;
+      } else {
+        general_[static_cast<size_t>(general_count_++)] = a;
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (fixed_by_[static_cast<size_t>(i)] < 0) free_[static_cast<size_t>(free_count_++)] = i;
+    }
+    const int k = free_count_ + general_count_;
     K_.resize(k, k);
-    K_.topLeftCorner(n_, n_) = p.H.topLeftCorner(n_, n_);
-    K_.topLeftCorner(n_, n_).diagonal().array() += rho_;
-    for (int a = 0; a < count; ++a) put_normal(p, active_[static_cast<size_t>(a)], n_ + a);
-    K_.bottomRightCorner(count, count).setZero();
-    lu_.compute(K_);
+    for (int r = 0; r < free_count_; ++r) {
+      const int i = free_[static_cast<size_t>(r)];
+      for (int c = 0; c < free_count_; ++c) K_(r, c) = p.H(i, free_[static_cast<size_t>(c)]);
+      K_(r, r) += rho_;
+    }
+    for (int e = 0; e < general_count_; ++e) {
+      const int j = active_[static_cast<size_t>(general_[static_cast<size_t>(e)])] - 2 * MaxN;
+      for (int c = 0; c < free_count_; ++c) {
+        K_(free_count_ + e, c) = p.A(j, free_[static_cast<size_t>(c)]);
+        K_(c, free_count_ + e) = K_(free_count_ + e, c);
+      }
+    }
+    K_.bottomRightCorner(general_count_, general_count_).setZero();
+    if (k > 0) lu_.compute(K_);
+  }
+
+  // Solves K sol = rhs (both [x (n); u (count)], K as factor() left it); with `refine`, one step
+  // of iterative refinement on the reduced system: at a near-degenerate vertex (multipliers
+  // ~1e4) plain LU leaves constraint residuals of ~1e-9; one correction brings them to rounding.
+  void kkt_solve(const Problem& p, int count, bool refine) {
+    sol_.resize(n_ + count);
+    // The fixed variables: n_c^T x = r_c with n_c = +-e_i.
+    for (int i = 0; i < n_; ++i) {
+      const int a = fixed_by_[static_cast<size_t>(i)];
+      if (a >= 0) sol_(i) = active_[static_cast<size_t>(a)] < MaxN ? rhs_(n_ + a) : -rhs_(n_ + a);
+    }
+    const int k = free_count_ + general_count_;
+    reduced_rhs_.resize(k);
+    for (int r = 0; r < free_count_; ++r) {
+      const int i = free_[static_cast<size_t>(r)];
+      double v = rhs_(i);
+      for (int c = 0; c < n_; ++c) {
+        if (fixed_by_[static_cast<size_t>(c)] >= 0) v -= p.H(i, c) * sol_(c);
+      }
+      reduced_rhs_(r) = v;
+    }
+    for (int e = 0; e < general_count_; ++e) {
+      const int a = general_[static_cast<size_t>(e)];
+      const int j = active_[static_cast<size_t>(a)] - 2 * MaxN;
+      double v = rhs_(n_ + a);
+      for (int c = 0; c < n_; ++c) {
+        if (fixed_by_[static_cast<size_t>(c)] >= 0) v -= p.A(j, c) * sol_(c);
+      }
+      reduced_rhs_(free_count_ + e) = v;
+    }
+    if (k > 0) {
+      reduced_sol_.resize(k);
+      reduced_sol_.noalias() = lu_.solve(reduced_rhs_);
+      if (refine) {
+        residual_.resize(k);
+        residual_ = reduced_rhs_;
+        residual_.noalias() -= K_ * reduced_sol_;
+        reduced_sol_.noalias() += lu_.solve(residual_);
+      }
+    }
+    for (int r = 0; r < free_count_; ++r) sol_(free_[static_cast<size_t>(r)]) = reduced_sol_(r);
+    for (int e = 0; e < general_count_; ++e) sol_(n_ + general_[static_cast<size_t>(e)]) = reduced_sol_(free_count_ + e);
+    // Each bound's multiplier from its variable's row: (G x)_i + s u_a + sum_E A_ji u_j = r_i.
+    for (int i = 0; i < n_; ++i) {
+      const int a = fixed_by_[static_cast<size_t>(i)];
+      if (a < 0) continue;
+      double v = rhs_(i) - rho_ * sol_(i);
+      for (int c = 0; c < n_; ++c) v -= p.H(i, c) * sol_(c);
+      for (int e = 0; e < general_count_; ++e) {
+        const int b = general_[static_cast<size_t>(e)];
+        v -= p.A(active_[static_cast<size_t>(b)] - 2 * MaxN, i) * sol_(n_ + b);
+      }
+      sol_(n_ + a) = active_[static_cast<size_t>(a)] < MaxN ? v : -v;
+    }
   }
 
   // Solves the equality-constrained problem on the active set: x and its multipliers u.
@@ -328,14 +398,7 @@ class QpSolver {
     rhs_.resize(n_ + count);
     rhs_.head(n_) = -(p.g.head(n_) - rho_ * center_.head(n_));
     for (int a = 0; a < count; ++a) rhs_(n_ + a) = rhs_bound(p, active_[static_cast<size_t>(a)]);
-    sol_.resize(n_ + count);
-    sol_.noalias() = lu_.solve(rhs_);
-    // One step of iterative refinement: at a near-degenerate vertex (multipliers ~1e4) plain LU
-    // leaves constraint residuals of ~1e-9; one correction brings them to rounding level.
-    residual_.resize(n_ + count);
-    residual_ = rhs_;
-    residual_.noalias() -= K_ * sol_;
-    sol_.noalias() += lu_.solve(residual_);
+    kkt_solve(p, count, true);
     x.head(n_) = sol_.head(n_);
     for (int a = 0; a < count; ++a) u(a) = sol_(n_ + a);
   }
@@ -423,8 +486,7 @@ class QpSolver {
         rhs_.resize(n_ + count);
         rhs_.setZero();
         put_normal_rhs(p, pick);
-        sol_.resize(n_ + count);
-        sol_.noalias() = lu_.solve(rhs_);
+        kkt_solve(p, count, false);
         z_.head(n_) = sol_.head(n_);
         for (int a = 0; a < count; ++a) dr_(a) = sol_(n_ + a);
         double nn = 0.0;
@@ -632,6 +694,15 @@ class QpSolver {
   VecK sol_ = VecK::Zero(kMaxK);
   VecK residual_ = VecK::Zero(kMaxK);
   Eigen::PartialPivLU<MatK> lu_{kMaxK};
+  // The reduced KKT system of factor(): free variables, active general inequalities (their
+  // indices into active_), and which active constraint fixes each variable (-1: free).
+  std::array<int, MaxN> free_{};
+  std::array<int, MaxN> general_{};
+  std::array<int, MaxN> fixed_by_{};
+  int free_count_ = 0;
+  int general_count_ = 0;
+  VecK reduced_rhs_ = VecK::Zero(kMaxK);
+  VecK reduced_sol_ = VecK::Zero(kMaxK);
 };
 
 }  // namespace helix
