@@ -39,6 +39,16 @@ Jacobian<N> jacobian_space(const ArmModel<N>& model, const JointVector<N>& q) {
   return J_s;
 }
 
+// The velocity of the point p (space frame) per joint rate: p_dot = v_s + omega_s x p
+// = v_s - [p] omega_s, from the space Jacobian's rows. The tool point's linear rows for IK and
+// the tool-tip controllers, and the body Jacobian's before rotating.
+template <int N>
+Eigen::Matrix<double, 3, N> point_velocity_jacobian(const Jacobian<N>& J_s, const Vec3& p) {
+  Eigen::Matrix<double, 3, N> v = J_s.template bottomRows<3>();
+  v.noalias() -= skew(p) * J_s.template topRows<3>();
+  return v;
+}
+
 // Body Jacobian and the pose: J_b = Ad(T_sb^-1) J_s, i.e. omega_b = R^T omega_s and
 // v_b = R^T (v_s + omega_s x p) for T_sb = (R, p), applied to all columns at once.
 template <int N>
@@ -46,9 +56,7 @@ void fk_jacobian_body(const ArmModel<N>& model, const JointVector<N>& q, Mat4& T
   Jacobian<N> J_s;
   fk_jacobian_space(model, q, T_sb, J_s);
   const Mat3 Rt = T_sb.topLeftCorner<3, 3>().transpose();
-  const Mat3 p_cross = skew(T_sb.topRightCorner<3, 1>());
-  Eigen::Matrix<double, 3, N> v = J_s.template bottomRows<3>();
-  v.noalias() -= p_cross * J_s.template topRows<3>();
+  const Eigen::Matrix<double, 3, N> v = point_velocity_jacobian(J_s, Vec3(T_sb.topRightCorner<3, 1>()));
   J_b.template topRows<3>().noalias() = Rt * J_s.template topRows<3>();
   J_b.template bottomRows<3>().noalias() = Rt * v;
 }

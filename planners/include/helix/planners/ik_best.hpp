@@ -172,13 +172,10 @@ class IkBest {
     e.tail<3>() = T_sd_.topRightCorner<3, 1>() - T_sb.topRightCorner<3, 1>();
   }
 
-  // Rows [omega; p_dot] for the tool point p: p_dot = v_s + omega x p = v_s - [p] omega.
+  // Rows [omega; p_dot] for the tool point p.
   static void geometric_jacobian(const Mat4& T_sb, const Jacobian<N>& J_s, Jacobian<N>& J) {
-    const Vec3 p = T_sb.topRightCorner<3, 1>();
     J.template topRows<3>() = J_s.template topRows<3>();
-    for (int i = 0; i < N; ++i) {
-      J.template block<3, 1>(3, i) = J_s.template block<3, 1>(3, i) - p.cross(J_s.template block<3, 1>(0, i));
-    }
+    J.template bottomRows<3>() = point_velocity_jacobian(J_s, Vec3(T_sb.topRightCorner<3, 1>()));
   }
 
   void start_attempt(const JointVector<N>& q) {

@@ -220,8 +220,7 @@ class ToolTipController {
     const Mat3 R = T_sb.template topLeftCorner<3, 3>();
     const Vec3 axis = R * settings_.tool_axis_tool;
     const auto J_w = J_s_.template topRows<3>();
-    const auto J_v = J_s_.template bottomRows<3>();
-    A1_.noalias() = J_v - skew(t) * J_w;
+    A1_ = point_velocity_jacobian(J_s_, t);
     const Vec3 b1 = p_goal_ - t;
 
     qp_.reset(N, wall_count_);
