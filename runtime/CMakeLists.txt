@@ -2,10 +2,17 @@
 add_library(helix_config STATIC
   config/yaml_reader.cpp
   config/robot_model_loader.cpp
+  config/robot_model_writer.cpp
+  config/urdf_model_loader.cpp
+  config/model_source.cpp
   config/daemon_config.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp)
+# URDF: liburdfdom parses, tinyxml2 gives the line numbers liburdfdom does not.
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+target_include_directories(helix_config PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)
@@ -19,8 +26,14 @@ add_library(helix_runtime STATIC
   loop/fixed_rate_loop.cpp
   controller/limit_enforcer.cpp
   controller/controller.cpp
+  controller/controller_1.cpp
+  controller/controller_2.cpp
+  controller/controller_3.cpp
+  controller/controller_4.cpp
+  controller/controller_5.cpp
   controller/controller_6.cpp
   controller/controller_7.cpp
+  controller/controller_8.cpp
   backend/simulated_arm.cpp
   daemon/daemon.cpp
   script/script.cpp

@@ -7,7 +7,11 @@ add_executable(helix
   helix/ik_command.cpp
   helix/calib_command.cpp
   helix/plot_command.cpp
-  helix/trace_csv.cpp)
+  helix/model_command.cpp
+  helix/trace_csv.cpp
+  # One translation unit per joint count (helix/arm_instances.hpp).
+  helix/arm_commands_1.cpp helix/arm_commands_2.cpp helix/arm_commands_3.cpp helix/arm_commands_4.cpp
+  helix/arm_commands_5.cpp helix/arm_commands_6.cpp helix/arm_commands_7.cpp helix/arm_commands_8.cpp)
 target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config CLI11::CLI11)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "config/robot_model_loader.hpp"
+#include "config/urdf_model_loader.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace helix::config {
@@ -27,6 +28,38 @@ int read_positive_int(const YamlField& f) {
   const int v = f.as_int();
   if (v < 1) f.fail("must be a positive integer, got " + f.node().Scalar());
   return v;
+}
+
+// Per-joint values in the chain's order, all positive, in radians (or degrees when deg_key).
+std::vector<double> read_per_joint(const YamlField& block, const std::string& rad_key, const std::string& deg_key,
+                                   size_t joint_count) {
+  if (block.has(rad_key) && block.has(deg_key)) block[deg_key].fail("give either " + rad_key + " or " + deg_key + ", not both");
+  const bool degrees = block.has(deg_key);
+  const YamlField f = block[degrees ? deg_key : rad_key];
+  std::vector<double> values = f.as_doubles(joint_count);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!(values[i] > 0.0)) f.at(i).fail("must be positive");
+    if (degrees) values[i] *= kDegToRad;
+  }
+  return values;
+}
+
+// robot_model: {urdf: FILE, base_link: B, tip_link: T, limits: {...}}. URDF carries position
+// and velocity limits; what it does not carry (acceleration) comes from the limits block.
+void read_urdf_robot_model(const YamlField& m, DaemonConfig& c) {
+  m.expect_only_keys({"urdf", "base_link", "tip_link", "limits"});
+  const YamlField f = m["urdf"];
+  c.robot_model_file = resolve(c.source, f.as_string());
+  if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
+  const std::string base = m.has("base_link") ? m["base_link"].as_string() : "";
+  c.robot = load_urdf_model(c.robot_model_file, base, m["tip_link"].as_string());
+  if (!m.has("limits")) return;
+  const YamlField l = m["limits"];
+  l.expect_only_keys({"acceleration_rad_s2", "acceleration_deg_s2"});
+  if (!l.has("acceleration_rad_s2") && !l.has("acceleration_deg_s2")) return;
+  const std::vector<double> a = read_per_joint(l, "acceleration_rad_s2", "acceleration_deg_s2", c.robot.joints.size());
+  for (size_t i = 0; i < a.size(); ++i) c.robot.joints[i].a_max_rad_s2 = a[i];
+  c.robot.has_acceleration_limits = true;
 }
 
 void read_simulated_arm(const YamlField& s, DaemonConfig& c) {
@@ -132,10 +165,17 @@ DaemonConfig load_daemon_config(const std::string& file) {
   }
   {
     const YamlField f = root["robot_model"];
-    c.robot_model_file = resolve(file, f.as_string());
-    if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
-    c.robot = load_robot_model(c.robot_model_file);  // its own errors name its own file
-    if (c.robot.joints.size() > 8) f.fail("helixd handles at most 8 joints");
+    if (f.node().IsMap()) {
+      read_urdf_robot_model(f, c);
+    } else {
+      c.robot_model_file = resolve(file, f.as_string());
+      if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
+      c.robot = load_robot_model(c.robot_model_file);  // its own errors name its own file
+    }
+    if (c.robot.joints.size() > static_cast<size_t>(kMaxModelJoints)) {
+      f.fail("helixd handles 1 to " + std::to_string(kMaxModelJoints) + " joints, the model has " +
+             std::to_string(c.robot.joints.size()));
+    }
   }
   if (root.has("tool")) {
     const YamlField f = root["tool"];
@@ -164,7 +204,9 @@ DaemonConfig load_daemon_config(const std::string& file) {
   }
   if (root.has("dds")) read_dds(root["dds"], c);
   if (c.sim_initial_q_rad.empty()) {
-    for (const JointDescription& j : c.robot.joints) c.sim_initial_q_rad.push_back(0.5 * (j.q_min_rad + j.q_max_rad));
+    for (const JointDescription& j : c.robot.joints) {
+      c.sim_initial_q_rad.push_back(j.continuous ? 0.0 : 0.5 * (j.q_min_rad + j.q_max_rad));
+    }
   }
   return c;
 }

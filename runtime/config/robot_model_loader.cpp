@@ -1,6 +1,7 @@
 #include "robot_model_loader.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "helix/kinematics/lie_group.hpp"
@@ -59,6 +60,17 @@ Mat4 read_matrix4(const YamlField& f) {
   return M;
 }
 
+Mat3 read_rotation(const YamlField& f) {
+  if (f.size() != 3) f.fail("expected 3 rows of 3 numbers");
+  Mat3 R;
+  for (size_t r = 0; r < 3; ++r) {
+    const auto row = f.at(r).as_doubles(3);
+    for (size_t c = 0; c < 3; ++c) R(static_cast<int>(r), static_cast<int>(c)) = row[c];
+  }
+  if (!is_rigid_transform(make_transform(R, Vec3::Zero()), 1e-6)) f.fail("not a rotation (orthonormal, det +1)");
+  return R;
+}
+
 // URDF convention: fixed-axis roll-pitch-yaw, R = Rz(yaw) Ry(pitch) Rx(roll).
 Mat3 rotation_from_rpy(const Vec3& rpy) {
   return exp3(Vec3::UnitZ() * rpy.z()) * exp3(Vec3::UnitY() * rpy.y()) *
@@ -72,8 +84,11 @@ JointDescription read_joint(const YamlField& j) {
   JointDescription out;
   out.name = j["name"].as_string();
   const std::string type = j.has("type") ? j["type"].as_string() : "revolute";
-  if (type != "revolute" && type != "prismatic") j["type"].fail("expected revolute or prismatic, got '" + type + "'");
-  out.revolute = type == "revolute";
+  if (type != "revolute" && type != "continuous" && type != "prismatic") {
+    j["type"].fail("expected revolute, continuous or prismatic, got '" + type + "'");
+  }
+  out.revolute = type != "prismatic";
+  out.continuous = type == "continuous";
   const Vec3 omega = read_vec3(j["omega"]);
   const Vec3 v = read_vec3(j["v"]);
   if (out.revolute) {
@@ -102,10 +117,16 @@ JointDescription read_joint(const YamlField& j) {
   }
 
   std::vector<double> values;
-  const std::string position_key = read_angle_quantity(j, "position_limits", "", 2, values, true);
-  out.q_min_rad = values[0];
-  out.q_max_rad = values[1];
-  if (!(out.q_min_rad < out.q_max_rad)) j[position_key].fail("min must be below max");
+  const std::string position_key = read_angle_quantity(j, "position_limits", "", 2, values, !out.continuous);
+  if (out.continuous) {
+    if (!position_key.empty()) j[position_key].fail("a continuous joint has no position limits");
+    out.q_min_rad = -std::numeric_limits<double>::infinity();
+    out.q_max_rad = std::numeric_limits<double>::infinity();
+  } else {
+    out.q_min_rad = values[0];
+    out.q_max_rad = values[1];
+    if (!(out.q_min_rad < out.q_max_rad)) j[position_key].fail("min must be below max");
+  }
   const std::string velocity_key = read_angle_quantity(j, "velocity_limit", "_s", 1, values, true);
   out.v_max_rad_s = values[0];
   if (!(out.v_max_rad_s > 0.0)) j[velocity_key].fail("must be positive");
@@ -146,14 +167,18 @@ RobotDescription load_robot_model(const std::string& file) {
     joints.fail("joint origins must be given for every joint or for none");
   }
 
-  // Tools are offsets from the flange: T_flange_tool from xyz (m) and rpy_deg.
+  // Tools are offsets from the flange: T_flange_tool from xyz (m) and either rpy_deg or a
+  // rotation matrix (what `helix model import` writes: it carries a URDF's frames to the bit).
+  robot.M_flange = M_flange;
   const YamlField tools = root["tools"];
   for (const std::string& name : tools.keys()) {
     const YamlField t = tools[name];
-    t.expect_only_keys({"xyz", "rpy_deg"});
+    t.expect_only_keys({"xyz", "rpy_deg", "rotation"});
     const Vec3 xyz = t.has("xyz") ? read_vec3(t["xyz"]) : Vec3::Zero();
+    if (t.has("rpy_deg") && t.has("rotation")) t["rotation"].fail("give either rpy_deg or rotation, not both");
     const Vec3 rpy = t.has("rpy_deg") ? Vec3(read_vec3(t["rpy_deg"]) * kDegToRad) : Vec3::Zero();
-    robot.tools.push_back({name, compose(M_flange, make_transform(rotation_from_rpy(rpy), xyz))});
+    const Mat4 T_flange_tool = make_transform(t.has("rotation") ? read_rotation(t["rotation"]) : rotation_from_rpy(rpy), xyz);
+    robot.tools.push_back({name, compose(M_flange, T_flange_tool), T_flange_tool});
   }
   if (robot.tools.empty()) tools.fail("needs at least one tool");
   robot.default_tool = root.has("default_tool") ? root["default_tool"].as_string() : robot.tools.front().name;

@@ -138,7 +138,15 @@ class Controller {
   uint64_t status_sequence_ = 0;
 };
 
+// One translation unit per joint count (controller_1.cpp ... controller_8.cpp), so they build
+// in parallel.
+extern template class Controller<1>;
+extern template class Controller<2>;
+extern template class Controller<3>;
+extern template class Controller<4>;
+extern template class Controller<5>;
 extern template class Controller<6>;
 extern template class Controller<7>;
+extern template class Controller<8>;
 
 }  // namespace helix::runtime

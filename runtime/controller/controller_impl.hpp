@@ -1,4 +1,4 @@
-// Controller<N> member definitions; included by the .cpp files that instantiate N = 6 and 7.
+// Controller<N> member definitions; included by the .cpp files that instantiate N = 1 ... 8.
 #pragma once
 
 #include <cmath>

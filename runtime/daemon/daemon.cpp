@@ -81,12 +81,18 @@ int run_with(const config::DaemonConfig& config, Clock& clock, ControllerIo& io,
 int run_daemon(const config::DaemonConfig& config, Clock& clock, ControllerIo& io, ArmBackend& backend,
                StopFlag& stop, const DaemonOptions& options) {
   switch (config.joint_count()) {
+    case 1: return run_with<1>(config, clock, io, backend, stop, options);
+    case 2: return run_with<2>(config, clock, io, backend, stop, options);
+    case 3: return run_with<3>(config, clock, io, backend, stop, options);
+    case 4: return run_with<4>(config, clock, io, backend, stop, options);
+    case 5: return run_with<5>(config, clock, io, backend, stop, options);
     case 6: return run_with<6>(config, clock, io, backend, stop, options);
     case 7: return run_with<7>(config, clock, io, backend, stop, options);
+    case 8: return run_with<8>(config, clock, io, backend, stop, options);
     default:
       throw InputError(config.robot_model_file, 0, "joints",
-                       "helixd handles arms with 6 or 7 joints, the model has " +
-                           std::to_string(config.joint_count()));
+                       "helixd handles arms with 1 to " + std::to_string(kMaxModelJoints) +
+                           " joints, the model has " + std::to_string(config.joint_count()));
   }
 }
 

@@ -20,3 +20,7 @@ if(TARGET bench_ik)
     PASS_REGULAR_EXPRESSION "\\| helix best \\| [0-9.]+ \\|.*\\| KDL ChainIkSolverPos_LMA \\|"
     TIMEOUT 300)
 endif()
+# Runs the helix binary: `helix model show|import`, --model on URDF files, joint counts 1 to 8.
+helix_add_test(test_model_command
+  SOURCES test_model_command.cpp)
+add_dependencies(test_model_command helix)

@@ -1,6 +1,7 @@
-// The TRAC-IK protocol on the Panda, helix's solvers and KDL's side by side in one run:
-// `count` seeded random configurations uniform inside the joint limits, targets = their FK,
-// every solver seeded at the middle of the joint ranges, success = position error < 1e-5 m and
+// The TRAC-IK protocol on the Panda (or any 6- or 7-joint arm: --model, a YAML model or a URDF
+// with --base/--tip), helix's solvers and KDL's side by side in one run: `count` seeded random
+// configurations uniform inside the joint limits (continuous joints: in [-pi, pi]), targets =
+// their FK, every solver seeded at the middle of the joint ranges (continuous joints: 0), success = position error < 1e-5 m and
 // rotation error < 1e-5 rad with the solution inside the limits, budget 5 ms per target.
 // Prints a markdown table. A plain executable (not Google Benchmark): each solve is timed once,
 // and the distribution (median, p99) is the result.
@@ -35,7 +36,7 @@
 #include <string>
 #include <vector>
 
-#include "config/robot_model_loader.hpp"
+#include "config/model_source.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/planners/ik_best.hpp"
 #include "helix/planners/ik_dls.hpp"
@@ -46,7 +47,6 @@
 namespace {
 
 using namespace helix;
-constexpr int kN = 7;
 constexpr double kSuccessTolerance = 1e-5;
 constexpr double kBudgetUs = 5000.0;
 
@@ -64,6 +64,7 @@ double thread_cpu_us() {
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
+template <int kN>
 bool success(const ArmModel<kN>& model, const Mat4& T_sd, const JointVector<kN>& q) {
   if (!q.allFinite() || !within_limits(model, q)) return false;
   double position_error = 0.0;
@@ -88,10 +89,11 @@ Mat4 from_row_major(const bench::RowMajorPose& T) {
   return out;
 }
 
+template <int kN>
 std::vector<double> to_std(const JointVector<kN>& q) { return {q.data(), q.data() + kN}; }
 
 // solve(k) answers target k; every solver sees the same targets in the same order.
-template <typename Solve>
+template <int kN, typename Solve>
 Row run(const std::string& name, const ArmModel<kN>& model, const std::vector<Mat4>& targets, Solve&& solve) {
   Row row;
   row.name = name;
@@ -130,33 +132,19 @@ double mean_of(const Row& r) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"IK benchmark on the TRAC-IK protocol: helix best/newton/dls vs KDL NR_JL/LMA"};
-  size_t count = 10000;
-  std::string config = HELIX_DEFAULT_CONFIG;
-  std::string tool = "flange";
-  int kdl_nr_jl_iterations = 300;
-  int kdl_lma_iterations = 500;
-  app.add_option("--count", count, "number of random targets")->capture_default_str();
-  app.add_option("--config", config, "robot model file")->capture_default_str();
-  app.add_option("--tool", tool, "tool")->capture_default_str();
-  app.add_option("--kdl-nr-jl-maxiter", kdl_nr_jl_iterations, "KDL NR_JL iteration cap")->capture_default_str();
-  app.add_option("--kdl-lma-maxiter", kdl_lma_iterations, "KDL LMA iteration cap")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  if (count == 0) count = 1;
-
-  const ArmModel<kN> model = make_arm_model<kN>(config::load_robot_model(config), tool);
+template <int kN>
+int run_protocol(const ArmModel<kN>& model, size_t count, int kdl_nr_jl_iterations, int kdl_lma_iterations) {
   std::mt19937_64 rng(20261212);
+  JointVector<kN> lower, upper;
+  sampling_range(model, lower, upper);
   std::vector<Mat4> targets;
   targets.reserve(count);
   for (size_t k = 0; k < count; ++k) {
     JointVector<kN> q;
-    for (int i = 0; i < kN; ++i) {
-      q(i) = std::uniform_real_distribution<double>(model.q_min_rad(i), model.q_max_rad(i))(rng);
-    }
+    for (int i = 0; i < kN; ++i) q(i) = std::uniform_real_distribution<double>(lower(i), upper(i))(rng);
     targets.push_back(fk(model, q));
   }
-  const JointVector<kN> q_mid = 0.5 * (model.q_min_rad + model.q_max_rad);
+  const JointVector<kN> q_mid = mid_range(model);
 
   std::vector<Row> rows;
   {
@@ -183,9 +171,9 @@ int main(int argc, char** argv) {
 
   bench::KdlIkSettings kdl_settings;
   for (const Mat4& A : bench::z_chain_frames(model)) kdl_settings.z_chain_frames.push_back(to_row_major(A));
-  kdl_settings.q_min_rad = to_std(model.q_min_rad);
-  kdl_settings.q_max_rad = to_std(model.q_max_rad);
-  kdl_settings.q_init_rad = to_std(q_mid);
+  kdl_settings.q_min_rad = to_std<kN>(model.q_min_rad);
+  kdl_settings.q_max_rad = to_std<kN>(model.q_max_rad);
+  kdl_settings.q_init_rad = to_std<kN>(q_mid);
   kdl_settings.nr_jl_max_iterations = static_cast<unsigned>(kdl_nr_jl_iterations);
   kdl_settings.lma_max_iterations = kdl_lma_iterations;
   bench::KdlIkRunner kdl(kdl_settings);
@@ -209,11 +197,46 @@ int main(int argc, char** argv) {
     return q;
   }));
 
-  std::printf("TRAC-IK protocol, %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, LMA maxiter %d\n\n",
-              count, tool.c_str(), kBudgetUs, kdl_nr_jl_iterations, kdl_lma_iterations);
+  std::printf("TRAC-IK protocol, %s (%d joints), %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, "
+              "LMA maxiter %d\n\n",
+              model.name.c_str(), kN, count, model.tool_name.c_str(), kBudgetUs, kdl_nr_jl_iterations,
+              kdl_lma_iterations);
   print(rows, count);
   const double best_mean = mean_of(rows[0]);
   std::printf("\nmean time KDL NR_JL / helix best: %.1fx; KDL LMA / helix best: %.1fx\n",
               mean_of(rows[3]) / best_mean, mean_of(rows[4]) / best_mean);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"IK benchmark on the TRAC-IK protocol: helix best/newton/dls vs KDL NR_JL/LMA"};
+  size_t count = 10000;
+  config::ModelSource source{HELIX_DEFAULT_CONFIG, "", ""};
+  std::string tool;
+  int kdl_nr_jl_iterations = 300;
+  int kdl_lma_iterations = 500;
+  app.add_option("--count", count, "number of random targets")->capture_default_str();
+  app.add_option("--model,--config", source.file, "robot model: helix's YAML model or a URDF")->capture_default_str();
+  app.add_option("--base", source.base_link, "URDF: the chain's base link (default: the root link)");
+  app.add_option("--tip", source.tip_link, "URDF: the chain's tip link");
+  app.add_option("--tool", tool, "tool (default: the model's default tool)");
+  app.add_option("--kdl-nr-jl-maxiter", kdl_nr_jl_iterations, "KDL NR_JL iteration cap")->capture_default_str();
+  app.add_option("--kdl-lma-maxiter", kdl_lma_iterations, "KDL LMA iteration cap")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (count == 0) count = 1;
+
+  try {
+    const RobotDescription robot = config::load_model(source);
+    switch (robot.joints.size()) {
+      case 6: return run_protocol<6>(make_arm_model<6>(robot, tool), count, kdl_nr_jl_iterations, kdl_lma_iterations);
+      case 7: return run_protocol<7>(make_arm_model<7>(robot, tool), count, kdl_nr_jl_iterations, kdl_lma_iterations);
+      default:
+        std::fprintf(stderr, "bench_ik: the protocol is for 6- and 7-joint arms; %s has %zu joints\n",
+                     source.file.c_str(), robot.joints.size());
+        return 2;
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "bench_ik: %s\n", e.what());
+    return 2;
+  }
 }

@@ -6,17 +6,23 @@
 #include <numbers>
 #include <sstream>
 
-#include "config/robot_model_loader.hpp"
+#include "config/model_source.hpp"
 
 namespace helix::cli {
 
 void add_model_options(CLI::App& app, ModelOptions& options) {
-  options.config = HELIX_DEFAULT_CONFIG;
-  app.add_option("--config", options.config, "robot model file (YAML)")->capture_default_str();
-  app.add_option("--tool", options.tool, "tool from the model file (default: the file's default_tool)");
+  options.file = HELIX_DEFAULT_CONFIG;
+  app.add_option("--model,--config", options.file, "robot model: helix's YAML model or a URDF (--config: older name)")
+      ->capture_default_str();
+  app.add_option("--base", options.base_link, "URDF: the chain's base link (default: the URDF's root link)");
+  app.add_option("--tip", options.tip_link, "URDF: the chain's tip link (its frame is the flange)");
+  app.add_option("--tool", options.tool,
+                 "tool from the model (default: the file's default_tool; URDF: the tip link, or a link fixed to it)");
 }
 
-RobotDescription load_model(const ModelOptions& options) { return config::load_robot_model(options.config); }
+RobotDescription load_model(const ModelOptions& options) {
+  return config::load_model({options.file, options.base_link, options.tip_link});
+}
 
 void for_each_batch_line(std::istream& in, size_t expected_count, const std::string& what,
                          const std::function<void(int, const std::vector<double>&)>& fn) {

@@ -13,22 +13,31 @@
 namespace helix::cli {
 
 struct ModelOptions {
-  std::string config;  // robot model YAML; defaults to the source tree's config/panda.yaml
-  std::string tool;    // empty: the file's default tool
+  std::string file;       // helix's YAML model or a URDF; defaults to the source tree's config/panda.yaml
+  std::string base_link;  // URDF: the chain's base link (empty: the root link)
+  std::string tip_link;   // URDF: the chain's tip link, the flange
+  std::string tool;       // empty: the file's default tool (URDF: the tip link)
 };
 
 void add_model_options(CLI::App& app, ModelOptions& options);
 RobotDescription load_model(const ModelOptions& options);
 
-// Calls fn(ArmModel<N>) with N the model's joint count (6 or 7 in this build).
+// Calls fn(ArmModel<N>) with N the model's joint count, 1 to kMaxModelJoints.
 template <typename Fn>
 void with_arm_model(const RobotDescription& robot, const std::string& tool, Fn&& fn) {
+  static_assert(kMaxModelJoints == 8, "one case per joint count");
   switch (robot.joints.size()) {
+    case 1: fn(make_arm_model<1>(robot, tool)); break;
+    case 2: fn(make_arm_model<2>(robot, tool)); break;
+    case 3: fn(make_arm_model<3>(robot, tool)); break;
+    case 4: fn(make_arm_model<4>(robot, tool)); break;
+    case 5: fn(make_arm_model<5>(robot, tool)); break;
     case 6: fn(make_arm_model<6>(robot, tool)); break;
     case 7: fn(make_arm_model<7>(robot, tool)); break;
+    case 8: fn(make_arm_model<8>(robot, tool)); break;
     default:
       throw InputError(robot.source, 0, "joints",
-                       "this build handles 6 or 7 joints, the model has " +
+                       "helix handles 1 to " + std::to_string(kMaxModelJoints) + " joints, the model has " +
                            std::to_string(robot.joints.size()));
   }
 }

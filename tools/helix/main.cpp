@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   helix::cli::register_ik_command(app);
   helix::cli::register_calib_command(app);
   helix::cli::register_plot_command(app);
+  helix::cli::register_model_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

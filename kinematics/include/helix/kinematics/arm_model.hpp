@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -29,7 +31,7 @@ struct ArmModel {
   Eigen::Matrix<double, 6, N> S_space;  // screw axes at home, space frame, columns [omega; v]
   Eigen::Matrix<double, 6, N> B_body;   // the same axes in the tool frame: B_i = Ad(M^-1) S_i
   Mat4 M_home;                          // tool pose at q = 0
-  JointVector<N> q_min_rad;
+  JointVector<N> q_min_rad;  // -inf / +inf for a joint without position limits (continuous)
   JointVector<N> q_max_rad;
   JointVector<N> v_max_rad_s;
   std::optional<JointVector<N>> a_max_rad_s2;  // acceleration limits, when the file gives them
@@ -50,6 +52,28 @@ template <int N>
 bool within_limits(const ArmModel<N>& model, const JointVector<N>& q) {
   return (q.array() >= model.q_min_rad.array()).all() &&
          (q.array() <= model.q_max_rad.array()).all();
+}
+
+// Where a solver starts when nobody says: the middle of each joint's range, 0 for a joint
+// without position limits (the middle of an infinite range is not a number).
+template <int N>
+JointVector<N> mid_range(const ArmModel<N>& model) {
+  JointVector<N> q;
+  for (int i = 0; i < N; ++i) {
+    const bool limited = std::isfinite(model.q_min_rad(i)) && std::isfinite(model.q_max_rad(i));
+    q(i) = limited ? 0.5 * (model.q_min_rad(i) + model.q_max_rad(i)) : 0.0;
+  }
+  return q;
+}
+
+// The range random configurations are drawn from: the position limits, or one turn [-pi, pi]
+// for a joint without them (every angle of a continuous joint is one of these, up to 2 pi).
+template <int N>
+void sampling_range(const ArmModel<N>& model, JointVector<N>& lower, JointVector<N>& upper) {
+  for (int i = 0; i < N; ++i) {
+    lower(i) = std::isfinite(model.q_min_rad(i)) ? model.q_min_rad(i) : -std::numbers::pi;
+    upper(i) = std::isfinite(model.q_max_rad(i)) ? model.q_max_rad(i) : std::numbers::pi;
+  }
 }
 
 }  // namespace helix

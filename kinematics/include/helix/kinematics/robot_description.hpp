@@ -11,9 +11,13 @@
 
 namespace helix {
 
+// The joint counts the tools and helixd are built for: 1 to this (one instantiation each).
+inline constexpr int kMaxModelJoints = 8;
+
 struct JointDescription {
   std::string name;
   bool revolute = true;
+  bool continuous = false;  // revolute without position limits: q_min_rad, q_max_rad are -inf, +inf
   Twist screw_space;  // [omega; v] at home
   double q_min_rad = 0.0;
   double q_max_rad = 0.0;
@@ -26,13 +30,15 @@ struct JointDescription {
 
 struct ToolDescription {
   std::string name;
-  Mat4 M_home;  // tool pose at q = 0 (home flange pose composed with the tool offset)
+  Mat4 M_home;         // tool pose at q = 0: compose(RobotDescription::M_flange, T_flange_tool)
+  Mat4 T_flange_tool;  // the tool in the flange frame, as the file gives it
 };
 
 struct RobotDescription {
   std::string source;  // file it came from, for error messages
   std::string name;
   std::vector<JointDescription> joints;
+  Mat4 M_flange = Mat4::Identity();  // flange (URDF: tip link) pose at q = 0; tools are offsets from it
   std::vector<ToolDescription> tools;
   std::string default_tool;
   bool has_acceleration_limits = false;

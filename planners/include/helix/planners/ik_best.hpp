@@ -223,10 +223,10 @@ class IkBest {
   }
 
   JointVector<N> random_configuration() {
+    JointVector<N> lower, upper;
+    sampling_range(*model_, lower, upper);  // continuous joints: one turn
     JointVector<N> q;
-    for (int i = 0; i < N; ++i) {
-      q(i) = model_->q_min_rad(i) + next_uniform() * (model_->q_max_rad(i) - model_->q_min_rad(i));
-    }
+    for (int i = 0; i < N; ++i) q(i) = lower(i) + next_uniform() * (upper(i) - lower(i));
     return q;
   }
 

@@ -1,0 +1,181 @@
+// Arms from URDF in helixd: robot_model: {urdf, base_link, tip_link, limits} in helixd.yaml,
+// and a 6-joint UR5e, a 7-joint Gen3 (four continuous joints) and the 4-joint slider arm
+// (a prismatic and a continuous joint) running move_joints, move_pose and move_point on the
+// simulated clock like the Panda.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include "config/daemon_config.hpp"
+#include "daemon/daemon.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
+#include "runtime_test_support.hpp"
+#include "script/script.hpp"
+#include "temp_file.hpp"
+
+namespace helix::runtime {
+namespace {
+
+using namespace helix::runtime::testing;
+
+const std::string kUrdf = HELIX_SOURCE_DIR "/tests/urdf/";
+
+const helix::testing::TempDir& scratch() {
+  static const helix::testing::TempDir dir("helix-urdf-arm-test");
+  return dir;
+}
+
+std::string config_for(const std::string& urdf, const std::string& base, const std::string& tip,
+                       const std::string& tool, const std::string& extra = "") {
+  return "robot_model: {urdf: " + kUrdf + urdf + ", base_link: " + base + ", tip_link: " + tip + "}\ntool: " + tool +
+         "\n" + extra;
+}
+
+InputError config_error(const std::string& text) {
+  const std::string file = scratch().write("bad.yaml", text);
+  try {
+    config::load_daemon_config(file);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "loaded:\n" << text;
+  return InputError("", 0, "", "");
+}
+
+TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationLimits) {
+  const std::string file = scratch().write(
+      "ur5e.yaml",
+      "robot_model:\n  urdf: " + kUrdf + "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
+      "  limits: {acceleration_deg_s2: [100, 100, 100, 200, 200, 300]}\ntool: tool0\n");
+  const config::DaemonConfig c = config::load_daemon_config(file);
+  ASSERT_EQ(c.joint_count(), 6);
+  EXPECT_EQ(c.robot.joints[0].name, "shoulder_pan_joint");
+  EXPECT_TRUE(c.robot.has_acceleration_limits);
+  EXPECT_NEAR(c.robot.joints[5].a_max_rad_s2, 300.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(c.robot.joints[0].v_max_rad_s, 3.141592653589793);
+  EXPECT_EQ(c.tool, "tool0");
+  // Mid-range start: 0 for every joint of the UR5e (+-2 pi), and 0 for a continuous joint.
+  for (double q : c.sim_initial_q_rad) EXPECT_EQ(q, 0.0);
+  const config::DaemonConfig g =
+      config::load_daemon_config(scratch().write("gen3.yaml", config_for("gen3.urdf", "base_link", "bracelet_link", "tool_frame")));
+  for (double q : g.sim_initial_q_rad) EXPECT_TRUE(std::isfinite(q));
+  EXPECT_FALSE(g.robot.has_acceleration_limits);
+}
+
+TEST(UrdfDaemonConfig, BadRobotModelBlocksNameLineAndKey) {
+  InputError e = config_error("robot_model:\n  urdf: " + kUrdf + "ur5e.urdf\n  tip_link: wrist_3_link\n"
+                              "  limits: {acceleration_rad_s2: [1, 2, 3]}\n");
+  EXPECT_EQ(e.line(), 4) << e.what();
+  EXPECT_EQ(e.field(), "robot_model.limits.acceleration_rad_s2") << e.what();
+  EXPECT_NE(std::string(e.what()).find("expected 6 numbers, got 3"), std::string::npos) << e.what();
+
+  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, tip: wrist_3_link}\n");
+  EXPECT_EQ(e.field(), "robot_model.tip") << e.what();
+  EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+
+  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link}\n");
+  EXPECT_EQ(e.field(), "robot_model.tip_link") << e.what();
+
+  e = config_error("robot_model: {urdf: no-such.urdf, tip_link: x}\n");
+  EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
+
+  // The URDF's own problems name the URDF file.
+  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link, tip_link: wrist_9_link}\n");
+  EXPECT_EQ(e.file(), kUrdf + "ur5e.urdf") << e.what();
+  EXPECT_NE(std::string(e.what()).find("no link named 'wrist_9_link'"), std::string::npos) << e.what();
+}
+
+std::string row(const Mat4& T, int r) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "[%.17g, %.17g, %.17g, %.17g]", T(r, 0), T(r, 1), T(r, 2), T(r, 3));
+  return buffer;
+}
+
+std::string numbers(const std::vector<double>& v) {
+  std::string out = "[";
+  char buffer[32];
+  for (size_t i = 0; i < v.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%s%.17g", i ? ", " : "", v[i]);
+    out += buffer;
+  }
+  return out + "]";
+}
+
+template <int N>
+JointVector<N> vec(const std::vector<double>& v) {
+  JointVector<N> q;
+  for (int i = 0; i < N; ++i) q(i) = v[static_cast<size_t>(i)];
+  return q;
+}
+
+struct Session {
+  std::string urdf, base, tip, tool;
+  std::vector<double> q_joints;  // move_joints target
+  std::vector<double> q_pose;    // move_pose targets the tool pose here (none when empty)
+  std::vector<double> q_point;   // move_point's goal is the tool origin here
+  std::string ik_method = "best";
+};
+
+// Runs move_joints, move_pose (when given) and move_point one after another on the simulated
+// clock and returns the replies' final kinds, "completed" when all went well.
+template <int N>
+void expect_session_completes(const Session& s) {
+  SCOPED_TRACE(s.urdf);
+  const std::string config_file = scratch().write(s.urdf + ".yaml", config_for(s.urdf, s.base, s.tip, s.tool));
+  const config::DaemonConfig config = config::load_daemon_config(config_file);
+  ASSERT_EQ(config.joint_count(), N);
+  const ArmModel<N> model = make_arm_model<N>(config.robot, s.tool);
+  std::string script = "requests:\n  - {tick: 0, id: 1, kind: move_joints, q_target: " + numbers(s.q_joints) + "}\n";
+  uint32_t id = 2;
+  if (!s.q_pose.empty()) {
+    const Mat4 T = fk(model, vec<N>(s.q_pose));
+    script += "  - tick: 4000\n    id: 2\n    kind: move_pose\n    ik_method: " + s.ik_method + "\n    T_target:\n";
+    for (int r = 0; r < 4; ++r) script += "      - " + row(T, r) + "\n";
+    id = 3;
+  }
+  const Vec3 p = fk(model, vec<N>(s.q_point)).template topRightCorner<3, 1>();
+  script += "  - {tick: 9000, id: " + std::to_string(id) + ", kind: move_point, p_goal: " +
+            numbers({p.x(), p.y(), p.z()}) + "}\n";
+  ScriptIo io(load_script(scratch().write(s.urdf + "-script.yaml", script)));
+  SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+  SimulatedClock clock;
+  StopFlag stop;
+  DaemonOptions options;
+  options.max_ticks = 20000;
+  EXPECT_EQ(run_daemon(config, clock, io, arm, stop, options), 0);
+  for (uint32_t k = 1; k <= id; ++k) {
+    const std::vector<ReplyKind> kinds = reply_kinds(io, k);
+    ASSERT_FALSE(kinds.empty()) << "request " << k << " got no reply";
+    EXPECT_EQ(kinds.back(), ReplyKind::kCompleted) << "request " << k << ": " << last_reason(io, k);
+  }
+}
+
+TEST(UrdfArmsInHelixd, Ur5eSixJoints) {
+  expect_session_completes<6>({"ur5e.urdf", "base_link", "wrist_3_link", "tool0", {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
+                               {0.5, -1.1, 1.3, -1.6, -1.3, 0.6}, {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}});
+}
+
+TEST(UrdfArmsInHelixd, Ur5eSixJointsDls) {
+  Session s{"ur5e.urdf", "base_link", "wrist_3_link", "tool0", {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
+            {0.4, -1.2, 1.4, -1.7, -1.4, 0.5}, {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}};
+  s.ik_method = "dls";
+  expect_session_completes<6>(s);
+}
+
+TEST(UrdfArmsInHelixd, Gen3WithContinuousJoints) {
+  expect_session_completes<7>({"gen3.urdf", "base_link", "bracelet_link", "tool_frame",
+                               {0.3, 0.5, -0.2, 1.6, 0.1, 0.9, 0.2}, {0.6, 0.7, -0.4, 1.4, 0.3, 0.7, 0.5},
+                               {0.2, 0.6, -0.1, 1.7, 0.0, 0.8, 0.1}});
+}
+
+TEST(UrdfArmsInHelixd, SliderArmFourJoints) {
+  // Four joints cannot hold a whole pose: move_joints and move_point only.
+  expect_session_completes<4>({"slider_arm.urdf", "base", "wrist", "gripper", {0.4, 0.1, 0.5, -0.6}, {},
+                               {0.6, 0.05, 0.7, -0.4}});
+}
+
+}  // namespace
+}  // namespace helix::runtime
