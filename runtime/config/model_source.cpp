@@ -8,8 +8,9 @@ namespace helix::config {
 RobotDescription load_model(const ModelSource& source) {
   if (is_urdf_file(source.file)) return load_urdf_model(source.file, source.base_link, source.tip_link);
   if (!source.base_link.empty() || !source.tip_link.empty()) {
-    throw InputError(source.file, 0, source.base_link.empty() ? "tip_link" : "base_link",
-                     "a base or tip link is for a URDF model; this is helix's YAML model, whose chain is fixed");
+    throw InputError(
+        source.file, 0, source.base_link.empty() ? "tip_link" : "base_link",
+        "a base or tip link is for a URDF model; this is helix's YAML model, whose chain is fixed");
   }
   return load_robot_model(source.file);
 }

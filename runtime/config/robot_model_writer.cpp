@@ -39,15 +39,18 @@ std::string row(const Mat4& M, int r, int columns) {
 
 std::string robot_model_yaml(const RobotDescription& robot, const std::string& origin_note) {
   std::string out = "# " + origin_note + "\n";
-  out += "# Product-of-Exponentials form: space screw axes [omega; v] at q = 0, lengths in metres,\n"
-         "# angles in radians; numbers to 17 digits so the file loads to the same model bit for bit.\n";
+  out +=
+      "# Product-of-Exponentials form: space screw axes [omega; v] at q = 0, lengths in metres,\n"
+      "# angles in radians; numbers to 17 digits so the file loads to the same model bit for bit.\n";
   out += "name: " + quoted(robot.name) + "\n\n";
   out += "# Flange pose at q = 0.\nhome:\n";
   for (int r = 0; r < 4; ++r) out += "  - " + row(robot.M_flange, r, 4) + "\n";
   out += "\njoints:\n";
   for (const JointDescription& j : robot.joints) {
     out += "  - {name: " + quoted(j.name) + ", type: " +
-           (j.continuous ? "continuous" : j.revolute ? "revolute" : "prismatic");
+           (j.continuous ? "continuous"
+            : j.revolute ? "revolute"
+                         : "prismatic");
     out += ", omega: " + vec3(j.screw_space.head<3>()) + ", v: " + vec3(j.screw_space.tail<3>());
     if (j.origin_home) out += ", origin: " + vec3(*j.origin_home);
     if (!j.continuous) {
@@ -58,7 +61,9 @@ std::string robot_model_yaml(const RobotDescription& robot, const std::string& o
     if (robot.has_acceleration_limits) out += ", acceleration_limit_rad_s2: " + number(j.a_max_rad_s2);
     out += "}\n";
   }
-  out += "\n# Tools: offsets from the flange (xyz in metres, rotation row by row, in the flange frame).\ntools:\n";
+  out +=
+      "\n# Tools: offsets from the flange (xyz in metres, rotation row by row, in the flange "
+      "frame).\ntools:\n";
   for (const ToolDescription& t : robot.tools) {
     out += "  " + quoted(t.name) + ":";
     if (t.T_flange_tool.isIdentity(0.0)) {

@@ -37,7 +37,8 @@ class ElementLines {
   void add_link(const std::string& name, int line) { links_.emplace(name, line); }
   void add_joint(const tinyxml2::XMLElement& joint, const std::string& name) {
     joints_.emplace(name, joint.GetLineNum());
-    for (const tinyxml2::XMLElement* c = joint.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    for (const tinyxml2::XMLElement* c = joint.FirstChildElement(); c != nullptr;
+         c = c->NextSiblingElement()) {
       joint_children_[name].emplace(c->Name(), c->GetLineNum());
     }
   }
@@ -90,24 +91,29 @@ ElementLines check_structure(const std::string& file, const std::string& text) {
                          ">, expected <robot>");
   }
   ElementLines lines;
-  for (const tinyxml2::XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+  for (const tinyxml2::XMLElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
     const std::string name = attribute(*l, "name");
     if (name.empty()) throw InputError(file, l->GetLineNum(), "link", "a link without a name");
     if (lines.has_link(name)) {
-      throw InputError(file, l->GetLineNum(), link_field(name),
-                       "a second link of this name (the first is on line " + std::to_string(lines.link(name)) + ")");
+      throw InputError(
+          file, l->GetLineNum(), link_field(name),
+          "a second link of this name (the first is on line " + std::to_string(lines.link(name)) + ")");
     }
     lines.add_link(name, l->GetLineNum());
   }
-  static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic", "fixed", "floating", "planar"};
+  static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic",
+                                               "fixed",    "floating",   "planar"};
   std::map<std::string, std::string> parent_joint_of;  // child link -> the joint above it
   std::map<std::string, std::string> parent_link_of;
-  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const std::string name = attribute(*j, "name");
     if (name.empty()) throw InputError(file, j->GetLineNum(), "joint", "a joint without a name");
     if (lines.has_joint(name)) {
-      throw InputError(file, j->GetLineNum(), joint_field(name),
-                       "a second joint of this name (the first is on line " + std::to_string(lines.joint(name)) + ")");
+      throw InputError(
+          file, j->GetLineNum(), joint_field(name),
+          "a second joint of this name (the first is on line " + std::to_string(lines.joint(name)) + ")");
     }
     lines.add_joint(*j, name);
     const std::string type = attribute(*j, "type");
@@ -122,16 +128,20 @@ ElementLines check_structure(const std::string& file, const std::string& text) {
       const tinyxml2::XMLElement* e = j->FirstChildElement(kEnds[k]);
       ends[k] = e ? attribute(*e, "link") : "";
       const int line = e ? e->GetLineNum() : j->GetLineNum();
-      if (ends[k].empty()) throw InputError(file, line, joint_field(name, kEnds[k]), "missing <" + std::string(kEnds[k]) + " link=\"...\"/>");
+      if (ends[k].empty())
+        throw InputError(file, line, joint_field(name, kEnds[k]),
+                         "missing <" + std::string(kEnds[k]) + " link=\"...\"/>");
       if (!lines.has_link(ends[k])) {
-        throw InputError(file, line, joint_field(name, kEnds[k]), "no link named '" + ends[k] + "' in the file");
+        throw InputError(file, line, joint_field(name, kEnds[k]),
+                         "no link named '" + ends[k] + "' in the file");
       }
     }
     if (parent_joint_of.count(ends[1]) != 0) {
       const std::string& other = parent_joint_of[ends[1]];
       throw InputError(file, j->GetLineNum(), joint_field(name),
                        "a loop: link '" + ends[1] + "' is the child of joint '" + other + "' (line " +
-                           std::to_string(lines.joint(other)) + ") and of this one; URDF describes trees only");
+                           std::to_string(lines.joint(other)) +
+                           ") and of this one; URDF describes trees only");
     }
     parent_joint_of[ends[1]] = name;
     parent_link_of[ends[1]] = ends[0];
@@ -179,16 +189,21 @@ InputError urdfdom_error(const std::string& file, const ElementLines& lines, con
     const std::string name = message.substr(open + 1, close - open - 1);
     if (lines.has_joint(name)) {
       // "Malformed parent origin element for joint [j]": the element it names, where there is one.
-      for (const char* element : {"origin", "axis", "limit", "mimic", "calibration", "dynamics", "safety_controller"}) {
+      for (const char* element :
+           {"origin", "axis", "limit", "mimic", "calibration", "dynamics", "safety_controller"}) {
         if (message.find(element) != std::string::npos) {
-          return InputError(file, lines.joint(name, element), joint_field(name, element), "liburdfdom: " + message);
+          return InputError(file, lines.joint(name, element), joint_field(name, element),
+                            "liburdfdom: " + message);
         }
       }
       return InputError(file, lines.joint(name), joint_field(name), "liburdfdom: " + message);
     }
-    if (lines.has_link(name)) return InputError(file, lines.link(name), link_field(name), "liburdfdom: " + message);
+    if (lines.has_link(name))
+      return InputError(file, lines.link(name), link_field(name), "liburdfdom: " + message);
   }
-  return InputError(file, 0, "", "liburdfdom: " + (message.empty() ? std::string("the file is not a valid URDF") : message));
+  return InputError(
+      file, 0, "",
+      "liburdfdom: " + (message.empty() ? std::string("the file is not a valid URDF") : message));
 }
 
 Mat4 to_matrix(const urdf::Pose& pose) {
@@ -202,12 +217,18 @@ Mat4 to_matrix(const urdf::Pose& pose) {
 
 const char* type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FIXED: return "fixed";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
   }
   return "unknown";
 }
@@ -225,14 +246,15 @@ class ChainReader {
                          "no link named '" + *link + "' in the file (links: " + lines_.link_names() + ")");
       }
     }
-    if (base == tip) throw InputError(file_, lines_.link(tip), link_field(tip), "base and tip are the same link");
+    if (base == tip)
+      throw InputError(file_, lines_.link(tip), link_field(tip), "base and tip are the same link");
     std::vector<urdf::JointConstSharedPtr> joints;
     urdf::LinkConstSharedPtr link = model.getLink(tip);
     while (link->name != base) {
       if (!link->parent_joint) {
         throw InputError(file_, lines_.link(tip), link_field(tip),
-                         "base and tip are not connected: going up from tip '" + tip + "' reaches the root '" +
-                             link->name + "', not base '" + base + "'");
+                         "base and tip are not connected: going up from tip '" + tip +
+                             "' reaches the root '" + link->name + "', not base '" + base + "'");
       }
       joints.push_back(link->parent_joint);
       link = model.getLink(link->parent_joint->parent_link_name);
@@ -248,13 +270,17 @@ class ChainReader {
       check_pose(*j);
       T = compose(T, to_matrix(j->parent_to_joint_origin_transform));
       if (j->type == urdf::Joint::FIXED) continue;
-      if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::PRISMATIC) {
-        fail(*j, "", std::string("a ") + type_name(j->type) + " joint on the chain: helix reads revolute, continuous, "
-                     "prismatic and fixed joints");
+      if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS &&
+          j->type != urdf::Joint::PRISMATIC) {
+        fail(*j, "",
+             std::string("a ") + type_name(j->type) +
+                 " joint on the chain: helix reads revolute, continuous, "
+                 "prismatic and fixed joints");
       }
       if (j->mimic) {
-        fail(*j, "mimic", "a mimic joint on the chain (it follows joint '" + j->mimic->joint_name +
-                              "'): helix drives every joint of the chain on its own");
+        fail(*j, "mimic",
+             "a mimic joint on the chain (it follows joint '" + j->mimic->joint_name +
+                 "'): helix drives every joint of the chain on its own");
       }
       out.push_back(describe(*j, T));
     }
@@ -270,7 +296,8 @@ class ChainReader {
       check_pose(*j);
       for (const urdf::LinkSharedPtr& child : link->child_links) {
         if (child->name == j->child_link_name) {
-          collect_tools(child, compose(T_tip_link, to_matrix(j->parent_to_joint_origin_transform)), M_tip, tools);
+          collect_tools(child, compose(T_tip_link, to_matrix(j->parent_to_joint_origin_transform)), M_tip,
+                        tools);
         }
       }
     }
@@ -312,11 +339,14 @@ class ChainReader {
       d.q_min_rad = -std::numeric_limits<double>::infinity();
       d.q_max_rad = std::numeric_limits<double>::infinity();
     } else {
-      if (limit == nullptr) fail(j, "limit", "a revolute or prismatic joint needs <limit lower upper velocity>");
-      if (!std::isfinite(limit->lower) || !std::isfinite(limit->upper)) fail(j, "limit", "lower and upper must be finite");
+      if (limit == nullptr)
+        fail(j, "limit", "a revolute or prismatic joint needs <limit lower upper velocity>");
+      if (!std::isfinite(limit->lower) || !std::isfinite(limit->upper))
+        fail(j, "limit", "lower and upper must be finite");
       if (!(limit->lower < limit->upper)) {
-        fail(j, "limit", "lower (" + std::to_string(limit->lower) + ") must be below upper (" +
-                             std::to_string(limit->upper) + ")");
+        fail(j, "limit",
+             "lower (" + std::to_string(limit->lower) + ") must be below upper (" +
+                 std::to_string(limit->upper) + ")");
       }
       d.q_min_rad = limit->lower;
       d.q_max_rad = limit->upper;
@@ -334,7 +364,8 @@ class ChainReader {
 
 }  // namespace
 
-RobotDescription load_urdf_model(const std::string& file, const std::string& base_link, const std::string& tip_link) {
+RobotDescription load_urdf_model(const std::string& file, const std::string& base_link,
+                                 const std::string& tip_link) {
   const std::string text = read_text(file);
   const ElementLines lines = check_structure(file, text);
   urdf::ModelInterfaceSharedPtr model;
@@ -344,7 +375,8 @@ RobotDescription load_urdf_model(const std::string& file, const std::string& bas
     if (!model) throw urdfdom_error(file, lines, messages.first_error());
   }
   if (tip_link.empty()) {
-    throw InputError(file, 0, "tip_link", "name the tip link of the chain (links: " + lines.link_names() + ")");
+    throw InputError(file, 0, "tip_link",
+                     "name the tip link of the chain (links: " + lines.link_names() + ")");
   }
   const std::string base = base_link.empty() ? model->getRoot()->name : base_link;
   const ChainReader reader(file, lines);
@@ -358,8 +390,9 @@ RobotDescription load_urdf_model(const std::string& file, const std::string& bas
   }
   if (static_cast<int>(robot.joints.size()) > kMaxModelJoints) {
     throw InputError(file, lines.link(tip_link), link_field(tip_link),
-                     "the chain from '" + base + "' to '" + tip_link + "' has " + std::to_string(robot.joints.size()) +
-                         " moving joints; helix handles 1 to " + std::to_string(kMaxModelJoints));
+                     "the chain from '" + base + "' to '" + tip_link + "' has " +
+                         std::to_string(robot.joints.size()) + " moving joints; helix handles 1 to " +
+                         std::to_string(kMaxModelJoints));
   }
   robot.M_flange = M_tip;
   reader.collect_tools(model->getLink(tip_link), Mat4::Identity(), M_tip, robot.tools);

@@ -36,7 +36,8 @@ void expect_same_as_kdl(const Case& c, const RobotDescription& robot, const std:
   const testing::KdlUrdfChain kdl(urdf(c.file), c.base, tool);
   ASSERT_EQ(kdl.joint_count(), static_cast<size_t>(N));
   const std::vector<std::string> names = kdl.joint_names();
-  for (int i = 0; i < N; ++i) EXPECT_EQ(robot.joints[static_cast<size_t>(i)].name, names[static_cast<size_t>(i)]);
+  for (int i = 0; i < N; ++i)
+    EXPECT_EQ(robot.joints[static_cast<size_t>(i)].name, names[static_cast<size_t>(i)]);
 
   std::mt19937_64 rng(1400 + N);
   JointVector<N> lower, upper;
@@ -63,8 +64,10 @@ void expect_same_as_kdl(const Case& c, const RobotDescription& robot, const std:
     const Mat3 R = T_kdl.topLeftCorner<3, 3>();
     Jacobian<N> J_s_kdl, J_b_kdl;
     for (int i = 0; i < N; ++i) {
-      const Vec3 v(J[static_cast<size_t>(0 * N + i)], J[static_cast<size_t>(1 * N + i)], J[static_cast<size_t>(2 * N + i)]);
-      const Vec3 w(J[static_cast<size_t>(3 * N + i)], J[static_cast<size_t>(4 * N + i)], J[static_cast<size_t>(5 * N + i)]);
+      const Vec3 v(J[static_cast<size_t>(0 * N + i)], J[static_cast<size_t>(1 * N + i)],
+                   J[static_cast<size_t>(2 * N + i)]);
+      const Vec3 w(J[static_cast<size_t>(3 * N + i)], J[static_cast<size_t>(4 * N + i)],
+                   J[static_cast<size_t>(5 * N + i)]);
       J_s_kdl.col(i) << w, v - w.cross(p);
       J_b_kdl.col(i) << R.transpose() * w, R.transpose() * v;
     }
@@ -74,8 +77,8 @@ void expect_same_as_kdl(const Case& c, const RobotDescription& robot, const std:
   EXPECT_LT(worst_pose, kTolerance);
   EXPECT_LT(worst_space, kTolerance);
   EXPECT_LT(worst_body, kTolerance);
-  std::printf("  %s, tool %s: worst |T - T_kdl| %.2e, |J_s - J_s,kdl| %.2e, |J_b - J_b,kdl| %.2e\n", c.file.c_str(),
-              tool.c_str(), worst_pose, worst_space, worst_body);
+  std::printf("  %s, tool %s: worst |T - T_kdl| %.2e, |J_s - J_s,kdl| %.2e, |J_b - J_b,kdl| %.2e\n",
+              c.file.c_str(), tool.c_str(), worst_pose, worst_space, worst_body);
 }
 
 template <int N>
@@ -90,9 +93,13 @@ TEST(UrdfAgainstKdl, Panda) {
   check_case<7>({"panda.urdf", "panda_link0", "panda_link8", {"panda_hand", "panda_hand_tcp"}, 7});
 }
 
-TEST(UrdfAgainstKdl, Fr3) { check_case<7>({"fr3.urdf", "fr3_link0", "fr3_link8", {"fr3_hand", "fr3_hand_tcp"}, 7}); }
+TEST(UrdfAgainstKdl, Fr3) {
+  check_case<7>({"fr3.urdf", "fr3_link0", "fr3_link8", {"fr3_hand", "fr3_hand_tcp"}, 7});
+}
 
-TEST(UrdfAgainstKdl, Ur5e) { check_case<6>({"ur5e.urdf", "base_link", "wrist_3_link", {"flange", "tool0"}, 6}); }
+TEST(UrdfAgainstKdl, Ur5e) {
+  check_case<6>({"ur5e.urdf", "base_link", "wrist_3_link", {"flange", "tool0"}, 6});
+}
 
 TEST(UrdfAgainstKdl, Gen3) {
   check_case<7>({"gen3.urdf", "base_link", "bracelet_link", {"end_effector_link", "tool_frame"}, 7});
@@ -101,7 +108,9 @@ TEST(UrdfAgainstKdl, Gen3) {
 TEST(UrdfAgainstKdl, SliderArm) { check_case<4>({"slider_arm.urdf", "base", "wrist", {"gripper"}, 4}); }
 
 // A chain that starts above the root: the UR5e's forearm to its flange (3 joints).
-TEST(UrdfAgainstKdl, ChainFromAMiddleLink) { check_case<3>({"ur5e.urdf", "forearm_link", "flange", {"tool0"}, 3}); }
+TEST(UrdfAgainstKdl, ChainFromAMiddleLink) {
+  check_case<3>({"ur5e.urdf", "forearm_link", "flange", {"tool0"}, 3});
+}
 
 }  // namespace
 }  // namespace helix

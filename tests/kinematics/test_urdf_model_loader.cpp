@@ -1,8 +1,6 @@
 // The URDF reader: what it takes from the test URDFs (tests/urdf), the Panda URDF against
 // config/panda.yaml, the YAML that `helix model import` writes loading back to the same model
 // bit for bit, and each kind of bad file refused with the file, the element and its line.
-#include "config/urdf_model_loader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 
 #include "config/robot_model_loader.hpp"
 #include "config/robot_model_writer.hpp"
+#include "config/urdf_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
 #include "temp_file.hpp"
@@ -41,9 +40,10 @@ TEST(UrdfModel, PandaChainJointsAndTools) {
   Mat4 M;
   M << 1, 0, 0, 0.088, 0, -1, 0, 0, 0, 0, -1, 0.926, 0, 0, 0, 1;
   EXPECT_LT((robot.M_flange - M).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_LT((robot.find_tool("panda_hand_tcp")->M_home.topRightCorner<3, 1>() - Vec3(0.088, 0, 0.926 - 0.1034))
-                .norm(),
-            1e-15);
+  EXPECT_LT(
+      (robot.find_tool("panda_hand_tcp")->M_home.topRightCorner<3, 1>() - Vec3(0.088, 0, 0.926 - 0.1034))
+          .norm(),
+      1e-15);
 }
 
 TEST(UrdfModel, BaseDefaultsToTheRootLink) {
@@ -103,7 +103,8 @@ TEST(UrdfModel, JointKindsAndNormalisedAxes) {
 // config/panda.yaml is the seed's Panda: the same arm, its flange frame turned -90 degrees about
 // z from Franka's panda_link8, and its "hand" tool is Franka's panda_hand.
 TEST(UrdfModel, PandaUrdfMatchesPandaYaml) {
-  const RobotDescription from_urdf = config::load_urdf_model(urdf("panda.urdf"), "panda_link0", "panda_link8");
+  const RobotDescription from_urdf =
+      config::load_urdf_model(urdf("panda.urdf"), "panda_link0", "panda_link8");
   const RobotDescription from_yaml = config::load_robot_model(HELIX_SOURCE_DIR "/config/panda.yaml");
   const ArmModel<7> urdf_flange = make_arm_model<7>(from_urdf, "panda_link8");
   const ArmModel<7> urdf_hand = make_arm_model<7>(from_urdf, "panda_hand");
@@ -122,9 +123,11 @@ TEST(UrdfModel, PandaUrdfMatchesPandaYaml) {
     for (int i = 0; i < 7; ++i) {
       q(i) = std::uniform_real_distribution<double>(yaml_flange.q_min_rad(i), yaml_flange.q_max_rad(i))(rng);
     }
-    worst_flange = std::max(worst_flange, (fk(yaml_flange, q) - compose(fk(urdf_flange, q), flange_turn)).cwiseAbs().maxCoeff());
+    worst_flange = std::max(
+        worst_flange, (fk(yaml_flange, q) - compose(fk(urdf_flange, q), flange_turn)).cwiseAbs().maxCoeff());
     worst_hand = std::max(worst_hand, (fk(yaml_hand, q) - fk(urdf_hand, q)).cwiseAbs().maxCoeff());
-    worst_jacobian = std::max(worst_jacobian, (jacobian_space(yaml_hand, q) - jacobian_space(urdf_hand, q)).cwiseAbs().maxCoeff());
+    worst_jacobian = std::max(
+        worst_jacobian, (jacobian_space(yaml_hand, q) - jacobian_space(urdf_hand, q)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_flange, 1e-12);
   EXPECT_LT(worst_hand, 1e-12);
@@ -140,7 +143,8 @@ void expect_same_arm(const RobotDescription& a, const RobotDescription& b, const
   EXPECT_TRUE(x.S_space == y.S_space) << tool;
   EXPECT_TRUE(x.B_body == y.B_body) << tool;
   EXPECT_TRUE(x.M_home == y.M_home) << tool;
-  EXPECT_TRUE(x.q_min_rad == y.q_min_rad && x.q_max_rad == y.q_max_rad && x.v_max_rad_s == y.v_max_rad_s) << tool;
+  EXPECT_TRUE(x.q_min_rad == y.q_min_rad && x.q_max_rad == y.q_max_rad && x.v_max_rad_s == y.v_max_rad_s)
+      << tool;
   std::mt19937_64 rng(7);
   JointVector<N> lower, upper;
   sampling_range(x, lower, upper);
@@ -199,13 +203,15 @@ TEST(UrdfModel, ImportWritesYamlThatLoadsToTheSameModel) {
 // A two-joint arm (links a, b, c) with `joints` in place of its joints.
 std::string arm_urdf(const std::string& joints, const std::string& links = "") {
   return "<?xml version=\"1.0\"?>\n<robot name=\"bad\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
-         "  <link name=\"c\"/>\n" + links + joints + "</robot>\n";
+         "  <link name=\"c\"/>\n" +
+         links + joints + "</robot>\n";
 }
 
-std::string joint(const std::string& name, const std::string& parent, const std::string& child,
-                  const std::string& type = "revolute", const std::string& origin = "<origin xyz=\"0 0 0.1\"/>",
-                  const std::string& axis = "<axis xyz=\"0 0 1\"/>",
-                  const std::string& limit = "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>") {
+std::string joint(
+    const std::string& name, const std::string& parent, const std::string& child,
+    const std::string& type = "revolute", const std::string& origin = "<origin xyz=\"0 0 0.1\"/>",
+    const std::string& axis = "<axis xyz=\"0 0 1\"/>",
+    const std::string& limit = "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>") {
   return "  <joint name=\"" + name + "\" type=\"" + type + "\">\n    <parent link=\"" + parent +
          "\"/>\n    <child link=\"" + child + "\"/>\n    " + origin + "\n    " + axis + "\n    " + limit +
          "\n  </joint>\n";
@@ -215,7 +221,10 @@ const std::string kGoodJoints = joint("j1", "a", "b") + joint("j2", "b", "c");
 
 int line_of(const std::string& text, const std::string& needle) {
   const size_t at = text.find(needle);
-  EXPECT_NE(at, std::string::npos) << needle;
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "not in the file: " << needle;
+    return -1;
+  }
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
@@ -239,7 +248,11 @@ class BadUrdf : public ::testing::Test {
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.field(), field) << e.what();
     EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-    if (line > 0) EXPECT_NE(std::string(e.what()).find(file_.path() + ":" + std::to_string(line) + ":"), std::string::npos) << e.what();
+    if (line > 0) {
+      EXPECT_NE(std::string(e.what()).find(file_.path() + ":" + std::to_string(line) + ":"),
+                std::string::npos)
+          << e.what();
+    }
   }
   int line(const std::string& needle) const { return line_of(text_, needle); }
 
@@ -253,8 +266,9 @@ TEST_F(BadUrdf, GoodArmLoads) {
 }
 
 TEST_F(BadUrdf, NotXml) {
+  // tinyxml2 reports the element left open, at the line where its end tag is missing.
   const InputError e = error("<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
-  EXPECT_EQ(e.line(), 4) << e.what();
+  EXPECT_EQ(e.line(), 3) << e.what();
   EXPECT_NE(std::string(e.what()).find("not XML"), std::string::npos) << e.what();
 }
 
@@ -292,12 +306,12 @@ TEST_F(BadUrdf, TipLinkNotInTheFile) {
 TEST_F(BadUrdf, BaseAndTipNotConnected) {
   // d is a second branch from a: c is not below d.
   const std::string text = arm_urdf(kGoodJoints + joint("j3", "a", "d"), "  <link name=\"d\"/>\n");
-  expect(error(text, "d", "c"), line("<link name=\"c\"/>"), "link[c]", "not connected");
+  expect(error(text, "d", "c"), line_of(text, "<link name=\"c\"/>"), "link[c]", "not connected");
 }
 
 TEST_F(BadUrdf, LoopThroughTwoParents) {
   const std::string text = arm_urdf(kGoodJoints + joint("j3", "a", "c"));
-  expect(error(text), line("<joint name=\"j3\""), "joint[j3]", "a loop");
+  expect(error(text), line_of(text, "<joint name=\"j3\""), "joint[j3]", "a loop");
 }
 
 TEST_F(BadUrdf, LoopBackToItself) {
@@ -311,32 +325,36 @@ TEST_F(BadUrdf, LoopBackToItself) {
 
 TEST_F(BadUrdf, UnknownJointType) {
   const std::string text = arm_urdf(joint("j1", "a", "b") + joint("j2", "b", "c", "spherical"));
-  expect(error(text), line("<joint name=\"j2\""), "joint[j2]", "unknown joint type 'spherical'");
+  expect(error(text), line_of(text, "<joint name=\"j2\""), "joint[j2]", "unknown joint type 'spherical'");
 }
 
 TEST_F(BadUrdf, ZeroAxis) {
   const std::string text =
-      arm_urdf(joint("j1", "a", "b") + joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 0\"/>"));
-  expect(error(text), line("<axis xyz=\"0 0 0\"/>"), "joint[j2]/axis", "zero axis");
+      arm_urdf(joint("j1", "a", "b") +
+               joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 0\"/>"));
+  expect(error(text), line_of(text, "<axis xyz=\"0 0 0\"/>"), "joint[j2]/axis", "zero axis");
 }
 
 TEST_F(BadUrdf, NanInOrigin) {
-  const std::string text = arm_urdf(joint("j1", "a", "b", "revolute", "<origin xyz=\"0 nan 0.1\"/>") + joint("j2", "b", "c"));
-  expect(error(text), line("<origin xyz=\"0 nan 0.1\"/>"), "joint[j1]/origin", "origin");
+  const std::string text =
+      arm_urdf(joint("j1", "a", "b", "revolute", "<origin xyz=\"0 nan 0.1\"/>") + joint("j2", "b", "c"));
+  expect(error(text), line_of(text, "<origin xyz=\"0 nan 0.1\"/>"), "joint[j1]/origin", "origin");
 }
 
 TEST_F(BadUrdf, LowerAboveUpper) {
   const std::string limit = "<limit lower=\"1\" upper=\"-1\" velocity=\"1\" effort=\"1\"/>";
-  const std::string text = arm_urdf(joint("j1", "a", "b") +
-                                    joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 1\"/>", limit));
-  expect(error(text), line(limit), "joint[j2]/limit", "must be below upper");
+  const std::string text =
+      arm_urdf(joint("j1", "a", "b") + joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>",
+                                             "<axis xyz=\"0 0 1\"/>", limit));
+  expect(error(text), line_of(text, limit), "joint[j2]/limit", "must be below upper");
 }
 
 TEST_F(BadUrdf, NoVelocityLimit) {
   const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\"/>";
-  const std::string text = arm_urdf(joint("j1", "a", "b") +
-                                    joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 1\"/>", limit));
-  expect(error(text), line(limit), "joint[j2]/limit", "velocity");
+  const std::string text =
+      arm_urdf(joint("j1", "a", "b") + joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>",
+                                             "<axis xyz=\"0 0 1\"/>", limit));
+  expect(error(text), line_of(text, limit), "joint[j2]/limit", "velocity");
 }
 
 TEST_F(BadUrdf, MimicJointOnTheChain) {
@@ -352,19 +370,21 @@ TEST_F(BadUrdf, MimicJointOnTheChain) {
 }
 
 TEST_F(BadUrdf, MoreThanEightJoints) {
-  std::string links, joints;
-  for (int i = 1; i <= 9; ++i) {
+  // a -> b -> c, then seven more: nine moving joints from a to l7.
+  std::string links, joints = kGoodJoints;
+  for (int i = 1; i <= 7; ++i) {
     links += "  <link name=\"l" + std::to_string(i) + "\"/>\n";
-    joints += joint("j" + std::to_string(i), i == 1 ? "a" : "l" + std::to_string(i - 1), "l" + std::to_string(i));
+    joints += joint("k" + std::to_string(i), i == 1 ? "c" : "l" + std::to_string(i - 1), "l" + std::to_string(i));
   }
-  const InputError e = error(arm_urdf(joints, links), "a", "l9");
+  const InputError e = error(arm_urdf(joints, links), "a", "l7");
   EXPECT_NE(std::string(e.what()).find("has 9 moving joints; helix handles 1 to 8"), std::string::npos) << e.what();
-  EXPECT_EQ(e.field(), "link[l9]");
+  EXPECT_EQ(e.field(), "link[l7]");
+  EXPECT_GT(e.line(), 0);
 }
 
 TEST_F(BadUrdf, NoMovingJoint) {
   const std::string text = arm_urdf(joint("j1", "a", "b", "fixed") + joint("j2", "b", "c", "fixed"));
-  expect(error(text), line("<link name=\"c\"/>"), "link[c]", "no moving joint");
+  expect(error(text), line_of(text, "<link name=\"c\"/>"), "link[c]", "no moving joint");
 }
 
 }  // namespace

@@ -30,8 +30,8 @@ const helix::testing::TempDir& scratch() {
 
 std::string config_for(const std::string& urdf, const std::string& base, const std::string& tip,
                        const std::string& tool, const std::string& extra = "") {
-  return "robot_model: {urdf: " + kUrdf + urdf + ", base_link: " + base + ", tip_link: " + tip + "}\ntool: " + tool +
-         "\n" + extra;
+  return "robot_model: {urdf: " + kUrdf + urdf + ", base_link: " + base + ", tip_link: " + tip +
+         "}\ntool: " + tool + "\n" + extra;
 }
 
 InputError config_error(const std::string& text) {
@@ -47,9 +47,9 @@ InputError config_error(const std::string& text) {
 
 TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationLimits) {
   const std::string file = scratch().write(
-      "ur5e.yaml",
-      "robot_model:\n  urdf: " + kUrdf + "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
-      "  limits: {acceleration_deg_s2: [100, 100, 100, 200, 200, 300]}\ntool: tool0\n");
+      "ur5e.yaml", "robot_model:\n  urdf: " + kUrdf +
+                       "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
+                       "  limits: {acceleration_deg_s2: [100, 100, 100, 200, 200, 300]}\ntool: tool0\n");
   const config::DaemonConfig c = config::load_daemon_config(file);
   ASSERT_EQ(c.joint_count(), 6);
   EXPECT_EQ(c.robot.joints[0].name, "shoulder_pan_joint");
@@ -59,14 +59,15 @@ TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationLimits) {
   EXPECT_EQ(c.tool, "tool0");
   // Mid-range start: 0 for every joint of the UR5e (+-2 pi), and 0 for a continuous joint.
   for (double q : c.sim_initial_q_rad) EXPECT_EQ(q, 0.0);
-  const config::DaemonConfig g =
-      config::load_daemon_config(scratch().write("gen3.yaml", config_for("gen3.urdf", "base_link", "bracelet_link", "tool_frame")));
+  const config::DaemonConfig g = config::load_daemon_config(
+      scratch().write("gen3.yaml", config_for("gen3.urdf", "base_link", "bracelet_link", "tool_frame")));
   for (double q : g.sim_initial_q_rad) EXPECT_TRUE(std::isfinite(q));
   EXPECT_FALSE(g.robot.has_acceleration_limits);
 }
 
 TEST(UrdfDaemonConfig, BadRobotModelBlocksNameLineAndKey) {
-  InputError e = config_error("robot_model:\n  urdf: " + kUrdf + "ur5e.urdf\n  tip_link: wrist_3_link\n"
+  InputError e = config_error("robot_model:\n  urdf: " + kUrdf +
+                              "ur5e.urdf\n  tip_link: wrist_3_link\n"
                               "  limits: {acceleration_rad_s2: [1, 2, 3]}\n");
   EXPECT_EQ(e.line(), 4) << e.what();
   EXPECT_EQ(e.field(), "robot_model.limits.acceleration_rad_s2") << e.what();
@@ -83,7 +84,8 @@ TEST(UrdfDaemonConfig, BadRobotModelBlocksNameLineAndKey) {
   EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
 
   // The URDF's own problems name the URDF file.
-  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link, tip_link: wrist_9_link}\n");
+  e = config_error("robot_model: {urdf: " + kUrdf +
+                   "ur5e.urdf, base_link: base_link, tip_link: wrist_9_link}\n");
   EXPECT_EQ(e.file(), kUrdf + "ur5e.urdf") << e.what();
   EXPECT_NE(std::string(e.what()).find("no link named 'wrist_9_link'"), std::string::npos) << e.what();
 }
@@ -124,21 +126,24 @@ struct Session {
 template <int N>
 void expect_session_completes(const Session& s) {
   SCOPED_TRACE(s.urdf);
-  const std::string config_file = scratch().write(s.urdf + ".yaml", config_for(s.urdf, s.base, s.tip, s.tool));
+  const std::string config_file =
+      scratch().write(s.urdf + ".yaml", config_for(s.urdf, s.base, s.tip, s.tool));
   const config::DaemonConfig config = config::load_daemon_config(config_file);
   ASSERT_EQ(config.joint_count(), N);
   const ArmModel<N> model = make_arm_model<N>(config.robot, s.tool);
-  std::string script = "requests:\n  - {tick: 0, id: 1, kind: move_joints, q_target: " + numbers(s.q_joints) + "}\n";
+  std::string script =
+      "requests:\n  - {tick: 0, id: 1, kind: move_joints, q_target: " + numbers(s.q_joints) + "}\n";
   uint32_t id = 2;
   if (!s.q_pose.empty()) {
     const Mat4 T = fk(model, vec<N>(s.q_pose));
-    script += "  - tick: 4000\n    id: 2\n    kind: move_pose\n    ik_method: " + s.ik_method + "\n    T_target:\n";
+    script +=
+        "  - tick: 4000\n    id: 2\n    kind: move_pose\n    ik_method: " + s.ik_method + "\n    T_target:\n";
     for (int r = 0; r < 4; ++r) script += "      - " + row(T, r) + "\n";
     id = 3;
   }
   const Vec3 p = fk(model, vec<N>(s.q_point)).template topRightCorner<3, 1>();
-  script += "  - {tick: 9000, id: " + std::to_string(id) + ", kind: move_point, p_goal: " +
-            numbers({p.x(), p.y(), p.z()}) + "}\n";
+  script += "  - {tick: 9000, id: " + std::to_string(id) +
+            ", kind: move_point, p_goal: " + numbers({p.x(), p.y(), p.z()}) + "}\n";
   ScriptIo io(load_script(scratch().write(s.urdf + "-script.yaml", script)));
   SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
   SimulatedClock clock;
@@ -154,27 +159,41 @@ void expect_session_completes(const Session& s) {
 }
 
 TEST(UrdfArmsInHelixd, Ur5eSixJoints) {
-  expect_session_completes<6>({"ur5e.urdf", "base_link", "wrist_3_link", "tool0", {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
-                               {0.5, -1.1, 1.3, -1.6, -1.3, 0.6}, {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}});
+  expect_session_completes<6>({"ur5e.urdf",
+                               "base_link",
+                               "wrist_3_link",
+                               "tool0",
+                               {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
+                               {0.5, -1.1, 1.3, -1.6, -1.3, 0.6},
+                               {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}});
 }
 
 TEST(UrdfArmsInHelixd, Ur5eSixJointsDls) {
-  Session s{"ur5e.urdf", "base_link", "wrist_3_link", "tool0", {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
-            {0.4, -1.2, 1.4, -1.7, -1.4, 0.5}, {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}};
+  Session s{"ur5e.urdf",
+            "base_link",
+            "wrist_3_link",
+            "tool0",
+            {0.2, -1.3, 1.5, -1.8, -1.5, 0.3},
+            {0.4, -1.2, 1.4, -1.7, -1.4, 0.5},
+            {0.1, -1.4, 1.7, -1.9, -1.6, 0.2}};
   s.ik_method = "dls";
   expect_session_completes<6>(s);
 }
 
 TEST(UrdfArmsInHelixd, Gen3WithContinuousJoints) {
-  expect_session_completes<7>({"gen3.urdf", "base_link", "bracelet_link", "tool_frame",
-                               {0.3, 0.5, -0.2, 1.6, 0.1, 0.9, 0.2}, {0.6, 0.7, -0.4, 1.4, 0.3, 0.7, 0.5},
+  expect_session_completes<7>({"gen3.urdf",
+                               "base_link",
+                               "bracelet_link",
+                               "tool_frame",
+                               {0.3, 0.5, -0.2, 1.6, 0.1, 0.9, 0.2},
+                               {0.6, 0.7, -0.4, 1.4, 0.3, 0.7, 0.5},
                                {0.2, 0.6, -0.1, 1.7, 0.0, 0.8, 0.1}});
 }
 
 TEST(UrdfArmsInHelixd, SliderArmFourJoints) {
   // Four joints cannot hold a whole pose: move_joints and move_point only.
-  expect_session_completes<4>({"slider_arm.urdf", "base", "wrist", "gripper", {0.4, 0.1, 0.5, -0.6}, {},
-                               {0.6, 0.05, 0.7, -0.4}});
+  expect_session_completes<4>(
+      {"slider_arm.urdf", "base", "wrist", "gripper", {0.4, 0.1, 0.5, -0.6}, {}, {0.6, 0.05, 0.7, -0.4}});
 }
 
 }  // namespace

@@ -61,7 +61,8 @@ TEST(ModelCommand, ShowPrintsJointsLimitsScrewsHomeAndTools) {
 
 TEST(ModelCommand, KinematicsOnAUrdfAndOnItsImportAgree) {
   const std::string yaml = scratch().file("ur5e.yaml");
-  const Run imported = helix("model import " + kUrdf + "ur5e.urdf --base base_link --tip wrist_3_link --out " + yaml);
+  const Run imported =
+      helix("model import " + kUrdf + "ur5e.urdf --base base_link --tip wrist_3_link --out " + yaml);
   ASSERT_EQ(imported.exit_code, 0) << imported.err;
   EXPECT_NE(imported.out.find("wrote " + yaml + ": 6 joints, 3 tools"), std::string::npos) << imported.out;
   const std::string q = "0.1 -1.2 1.3 -0.4 0.5 0.6\n-2 0.3 -0.4 2.5 -1 3\n";
@@ -74,7 +75,8 @@ TEST(ModelCommand, KinematicsOnAUrdfAndOnItsImportAgree) {
     EXPECT_EQ(from_urdf.out, from_yaml.out) << query;  // 17 digits each: the same numbers
   }
   // --config is the older name of --model.
-  EXPECT_EQ(helix("kin fk --batch --tool tool0 --config " + yaml, q).out, helix("kin fk --batch --tool tool0 --model " + yaml, q).out);
+  EXPECT_EQ(helix("kin fk --batch --tool tool0 --config " + yaml, q).out,
+            helix("kin fk --batch --tool tool0 --model " + yaml, q).out);
 }
 
 TEST(ModelCommand, ImportToStandardOutput) {
@@ -89,10 +91,10 @@ TEST(ModelCommand, EveryJointCountFromOneToEight) {
   // Chains of 1 to 8 joints cut from the test arms: the UR5e's last k joints, the Panda's 7 plus
   // a made-up 8-joint arm, each through fk with the default tool.
   for (int k = 1; k <= 6; ++k) {
-    static const char* kLinks[] = {"base_link", "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link",
-                                   "wrist_2_link"};
-    const std::string args = std::string("kin fk --batch --model ") + kUrdf + "ur5e.urdf --base " + kLinks[6 - k] +
-                             " --tip wrist_3_link";
+    static const char* kLinks[] = {"base_link",    "shoulder_link", "upper_arm_link",
+                                   "forearm_link", "wrist_1_link",  "wrist_2_link"};
+    const std::string args = std::string("kin fk --batch --model ") + kUrdf + "ur5e.urdf --base " +
+                             kLinks[6 - k] + " --tip wrist_3_link";
     std::string q;
     for (int i = 0; i < k; ++i) q += "0.1 ";
     const Run r = helix(args, q + "\n");
@@ -110,7 +112,8 @@ TEST(ModelCommand, EveryJointCountFromOneToEight) {
              "<limit lower=\"-1\" upper=\"1\" velocity=\"1\"/></joint>\n";
   }
   const std::string file = scratch().write("eight.urdf", eight + "</robot>\n");
-  for (const auto& [tip, q] : {std::pair<std::string, std::string>{"l7", "0 0 0 0 0 0 0"}, {"l8", "0 0 0 0 0 0 0 0"}}) {
+  for (const auto& [tip, q] :
+       {std::pair<std::string, std::string>{"l7", "0 0 0 0 0 0 0"}, {"l8", "0 0 0 0 0 0 0 0"}}) {
     const Run r = helix("kin jacobian --batch --model " + file + " --tip " + tip, q + "\n");
     ASSERT_EQ(r.exit_code, 0) << tip << ": " << r.err;
     std::istringstream numbers(r.out);
@@ -125,7 +128,8 @@ TEST(ModelCommand, BadUrdfIsRefusedWithFileLineAndElement) {
       "zero_axis.urdf",
       "<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
       "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/>\n    <child link=\"b\"/>\n"
-      "    <axis xyz=\"0 0 0\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"1\"/>\n  </joint>\n</robot>\n");
+      "    <axis xyz=\"0 0 0\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"1\"/>\n  "
+      "</joint>\n</robot>\n");
   const Run r = helix("kin fk --model " + file + " --tip b 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "helix: " + file + ":8: 'joint[j]/axis': a zero axis (xyz must give a direction)\n");

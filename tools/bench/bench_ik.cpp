@@ -1,8 +1,8 @@
 // The TRAC-IK protocol on the Panda (or any 6- or 7-joint arm: --model, a YAML model or a URDF
 // with --base/--tip), helix's solvers and KDL's side by side in one run: `count` seeded random
 // configurations uniform inside the joint limits (continuous joints: in [-pi, pi]), targets =
-// their FK, every solver seeded at the middle of the joint ranges (continuous joints: 0), success = position error < 1e-5 m and
-// rotation error < 1e-5 rad with the solution inside the limits, budget 5 ms per target.
+// their FK, every solver seeded at the middle of the joint ranges (continuous joints: 0), success = position
+// error < 1e-5 m and rotation error < 1e-5 rad with the solution inside the limits, budget 5 ms per target.
 // Prints a markdown table. A plain executable (not Google Benchmark): each solve is timed once,
 // and the distribution (median, p99) is the result.
 //
@@ -26,10 +26,10 @@
 // bound to it, and libkdl's inlined free (plain free, generic build) freed the offset pointer.
 // Hence also hidden visibility for bench_ik (tools/bench/CMakeLists.txt): helix's solvers here
 // still instantiate that function natively, and libkdl must keep its own.
-#include <CLI/CLI.hpp>
-#include <algorithm>
 #include <time.h>
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <span>
@@ -90,7 +90,9 @@ Mat4 from_row_major(const bench::RowMajorPose& T) {
 }
 
 template <int kN>
-std::vector<double> to_std(const JointVector<kN>& q) { return {q.data(), q.data() + kN}; }
+std::vector<double> to_std(const JointVector<kN>& q) {
+  return {q.data(), q.data() + kN};
+}
 
 // solve(k) answers target k; every solver sees the same targets in the same order.
 template <int kN, typename Solve>
@@ -197,10 +199,11 @@ int run_protocol(const ArmModel<kN>& model, size_t count, int kdl_nr_jl_iteratio
     return q;
   }));
 
-  std::printf("TRAC-IK protocol, %s (%d joints), %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, "
-              "LMA maxiter %d\n\n",
-              model.name.c_str(), kN, count, model.tool_name.c_str(), kBudgetUs, kdl_nr_jl_iterations,
-              kdl_lma_iterations);
+  std::printf(
+      "TRAC-IK protocol, %s (%d joints), %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, "
+      "LMA maxiter %d\n\n",
+      model.name.c_str(), kN, count, model.tool_name.c_str(), kBudgetUs, kdl_nr_jl_iterations,
+      kdl_lma_iterations);
   print(rows, count);
   const double best_mean = mean_of(rows[0]);
   std::printf("\nmean time KDL NR_JL / helix best: %.1fx; KDL LMA / helix best: %.1fx\n",
@@ -216,11 +219,13 @@ int main(int argc, char** argv) {
   int kdl_nr_jl_iterations = 300;
   int kdl_lma_iterations = 500;
   app.add_option("--count", count, "number of random targets")->capture_default_str();
-  app.add_option("--model,--config", source.file, "robot model: helix's YAML model or a URDF")->capture_default_str();
+  app.add_option("--model,--config", source.file, "robot model: helix's YAML model or a URDF")
+      ->capture_default_str();
   app.add_option("--base", source.base_link, "URDF: the chain's base link (default: the root link)");
   app.add_option("--tip", source.tip_link, "URDF: the chain's tip link");
   app.add_option("--tool", tool, "tool (default: the model's default tool)");
-  app.add_option("--kdl-nr-jl-maxiter", kdl_nr_jl_iterations, "KDL NR_JL iteration cap")->capture_default_str();
+  app.add_option("--kdl-nr-jl-maxiter", kdl_nr_jl_iterations, "KDL NR_JL iteration cap")
+      ->capture_default_str();
   app.add_option("--kdl-lma-maxiter", kdl_lma_iterations, "KDL LMA iteration cap")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (count == 0) count = 1;
@@ -228,8 +233,12 @@ int main(int argc, char** argv) {
   try {
     const RobotDescription robot = config::load_model(source);
     switch (robot.joints.size()) {
-      case 6: return run_protocol<6>(make_arm_model<6>(robot, tool), count, kdl_nr_jl_iterations, kdl_lma_iterations);
-      case 7: return run_protocol<7>(make_arm_model<7>(robot, tool), count, kdl_nr_jl_iterations, kdl_lma_iterations);
+      case 6:
+        return run_protocol<6>(make_arm_model<6>(robot, tool), count, kdl_nr_jl_iterations,
+                               kdl_lma_iterations);
+      case 7:
+        return run_protocol<7>(make_arm_model<7>(robot, tool), count, kdl_nr_jl_iterations,
+                               kdl_lma_iterations);
       default:
         std::fprintf(stderr, "bench_ik: the protocol is for 6- and 7-joint arms; %s has %zu joints\n",
                      source.file.c_str(), robot.joints.size());

@@ -2,7 +2,7 @@
 // row-major), one answer line per target: ok|fail STATUS ITERATIONS POS_ERR ROT_ERR q1 ... qN.
 #include <memory>
 
-#include "arm_instances.hpp"
+#include "ik_arm.hpp"
 #include "commands.hpp"
 
 namespace helix::cli {

@@ -1,7 +1,7 @@
 // `helix kin fk|jacobian|manip|singular`: the kinematics core on the command line.
 #include <memory>
 
-#include "arm_instances.hpp"
+#include "kin_arm.hpp"
 #include "commands.hpp"
 
 namespace helix::cli {

@@ -55,11 +55,16 @@ void show(const ModelOptions& o) {
     char velocity[32];
     std::snprintf(velocity, sizeof velocity, "%.6g %s", j.v_max_rad_s, j.revolute ? "rad/s" : "m/s");
     std::printf("  %-3zu %-24s %-10s %-28s %-14s", i + 1, j.name.c_str(),
-                j.continuous ? "continuous" : j.revolute ? "revolute" : "prismatic", limits_text(j).c_str(), velocity);
-    if (robot.has_acceleration_limits) std::printf(" %.6g %s", j.a_max_rad_s2, j.revolute ? "rad/s^2" : "m/s^2");
+                j.continuous ? "continuous"
+                : j.revolute ? "revolute"
+                             : "prismatic",
+                limits_text(j).c_str(), velocity);
+    if (robot.has_acceleration_limits)
+      std::printf(" %.6g %s", j.a_max_rad_s2, j.revolute ? "rad/s^2" : "m/s^2");
     std::printf("\n");
   }
-  std::printf("S (space screw axes at home, one column a joint, rows omega_x omega_y omega_z v_x v_y v_z):\n");
+  std::printf(
+      "S (space screw axes at home, one column a joint, rows omega_x omega_y omega_z v_x v_y v_z):\n");
   for (int r = 0; r < 6; ++r) {
     std::printf(" ");
     for (size_t i = 0; i < n; ++i) {
@@ -71,7 +76,8 @@ void show(const ModelOptions& o) {
   std::printf("M (flange pose at home):\n");
   for (int r = 0; r < 4; ++r) {
     std::printf(" ");
-    for (int c = 0; c < 4; ++c) std::printf(" %10.6f", robot.M_flange(r, c) == 0.0 ? 0.0 : robot.M_flange(r, c));
+    for (int c = 0; c < 4; ++c)
+      std::printf(" %10.6f", robot.M_flange(r, c) == 0.0 ? 0.0 : robot.M_flange(r, c));
     std::printf("\n");
   }
   std::printf("tools (offsets from the flange):\n");
@@ -81,8 +87,8 @@ void show(const ModelOptions& o) {
 void import(const ImportOptions& o) {
   const RobotDescription robot = config::load_model({o.file, o.base_link, o.tip_link});
   const std::string note = "Imported by `helix model import " + o.file + " --base " +
-                           (o.base_link.empty() ? std::string("(root)") : o.base_link) + " --tip " + o.tip_link +
-                           "`: the chain's moving joints, fixed joints folded in.";
+                           (o.base_link.empty() ? std::string("(root)") : o.base_link) + " --tip " +
+                           o.tip_link + "`: the chain's moving joints, fixed joints folded in.";
   const std::string yaml = config::robot_model_yaml(robot, note);
   if (o.out.empty()) {
     std::fputs(yaml.c_str(), stdout);

@@ -12,7 +12,7 @@
 #include <memory>
 #include <numbers>
 
-#include "arm_instances.hpp"
+#include "plot_arm.hpp"
 #include "commands.hpp"
 
 namespace helix::cli {

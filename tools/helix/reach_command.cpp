@@ -2,7 +2,7 @@
 // per-iteration trace CSV for the plots.
 #include <memory>
 
-#include "arm_instances.hpp"
+#include "reach_arm.hpp"
 #include "commands.hpp"
 #include "reach_cases.hpp"
 

@@ -1,4 +1,0 @@
-// The subcommands' work on a 5-joint arm (see arm_instances.hpp).
-#include "arm_instances.hpp"
-
-HELIX_ARM_COMMANDS(template, 5)
