@@ -5,6 +5,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <initializer_list>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -76,6 +78,33 @@ const char* attribute(const tinyxml2::XMLElement& e, const char* name) {
   return value == nullptr ? "" : value;
 }
 
+// The numbers of a joint's <origin>, <axis> and <limit>, checked here for the line: count and
+// finiteness (liburdfdom refuses "nan" too, but says only which joint).
+void check_numbers(const std::string& file, const tinyxml2::XMLElement& joint, const std::string& name,
+                   const char* element, std::initializer_list<const char*> attributes, size_t count) {
+  const tinyxml2::XMLElement* e = joint.FirstChildElement(element);
+  if (e == nullptr) return;
+  for (const char* a : attributes) {
+    const char* value = e->Attribute(a);
+    if (value == nullptr) continue;
+    std::istringstream in(value);
+    size_t n = 0;
+    for (std::string token; in >> token; ++n) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
+        throw InputError(file, e->GetLineNum(), joint_field(name, element),
+                         std::string(a) + ": '" + token + "' is not a finite number");
+      }
+    }
+    if (n != count) {
+      throw InputError(file, e->GetLineNum(), joint_field(name, element),
+                       std::string(a) + ": expected " + std::to_string(count) + " number" + (count > 1 ? "s" : "") +
+                           ", got " + std::to_string(n));
+    }
+  }
+}
+
 // The structural checks liburdfdom makes without saying where (or does not make at all): the
 // top element, joint types, the links a joint names, one parent per link, no loop. Returns the
 // lines of every link and joint for the later messages.
@@ -116,6 +145,9 @@ ElementLines check_structure(const std::string& file, const std::string& text) {
           "a second joint of this name (the first is on line " + std::to_string(lines.joint(name)) + ")");
     }
     lines.add_joint(*j, name);
+    check_numbers(file, *j, name, "origin", {"xyz", "rpy"}, 3);
+    check_numbers(file, *j, name, "axis", {"xyz"}, 3);
+    check_numbers(file, *j, name, "limit", {"lower", "upper", "velocity", "effort"}, 1);
     const std::string type = attribute(*j, "type");
     if (kTypes.count(type) == 0) {
       throw InputError(file, j->GetLineNum(), joint_field(name),
@@ -172,38 +204,38 @@ class CapturedMessages final : public console_bridge::OutputHandler {
   CapturedMessages& operator=(const CapturedMessages&) = delete;
 
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level == console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) first_error_ = text;
+    if (level == console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
   }
-  const std::string& first_error() const { return first_error_; }
+  // Inner first ("joint limit: no velocity"), then where ("... limit element for joint [j2]").
+  const std::vector<std::string>& errors() const { return errors_; }
 
  private:
-  std::string first_error_;
+  std::vector<std::string> errors_;
 };
 
 // liburdfdom names elements in brackets ("Malformed axis element for joint [j2]"): the first
-// bracketed name that is a joint or link of the file gives the line.
-InputError urdfdom_error(const std::string& file, const ElementLines& lines, const std::string& message) {
-  for (size_t open = message.find('['); open != std::string::npos; open = message.find('[', open + 1)) {
-    const size_t close = message.find(']', open);
-    if (close == std::string::npos) break;
-    const std::string name = message.substr(open + 1, close - open - 1);
-    if (lines.has_joint(name)) {
+// bracketed name in its messages that is a joint or link of the file gives the line.
+InputError urdfdom_error(const std::string& file, const ElementLines& lines, const std::vector<std::string>& errors) {
+  std::string text;
+  for (const std::string& e : errors) text += (text.empty() ? "" : "; ") + e;
+  text = "liburdfdom: " + (text.empty() ? std::string("the file is not a valid URDF") : text);
+  for (const std::string& message : errors) {
+    for (size_t open = message.find('['); open != std::string::npos; open = message.find('[', open + 1)) {
+      const size_t close = message.find(']', open);
+      if (close == std::string::npos) break;
+      const std::string name = message.substr(open + 1, close - open - 1);
+      if (lines.has_link(name)) return InputError(file, lines.link(name), link_field(name), text);
+      if (!lines.has_joint(name)) continue;
       // "Malformed parent origin element for joint [j]": the element it names, where there is one.
-      for (const char* element :
-           {"origin", "axis", "limit", "mimic", "calibration", "dynamics", "safety_controller"}) {
+      for (const char* element : {"origin", "axis", "limit", "mimic", "calibration", "dynamics", "safety_controller"}) {
         if (message.find(element) != std::string::npos) {
-          return InputError(file, lines.joint(name, element), joint_field(name, element),
-                            "liburdfdom: " + message);
+          return InputError(file, lines.joint(name, element), joint_field(name, element), text);
         }
       }
-      return InputError(file, lines.joint(name), joint_field(name), "liburdfdom: " + message);
+      return InputError(file, lines.joint(name), joint_field(name), text);
     }
-    if (lines.has_link(name))
-      return InputError(file, lines.link(name), link_field(name), "liburdfdom: " + message);
   }
-  return InputError(
-      file, 0, "",
-      "liburdfdom: " + (message.empty() ? std::string("the file is not a valid URDF") : message));
+  return InputError(file, 0, "", text);
 }
 
 Mat4 to_matrix(const urdf::Pose& pose) {
@@ -372,7 +404,7 @@ RobotDescription load_urdf_model(const std::string& file, const std::string& bas
   {
     CapturedMessages messages;
     model = urdf::parseURDF(text);
-    if (!model) throw urdfdom_error(file, lines, messages.first_error());
+    if (!model) throw urdfdom_error(file, lines, messages.errors());
   }
   if (tip_link.empty()) {
     throw InputError(file, 0, "tip_link",

@@ -338,7 +338,8 @@ TEST_F(BadUrdf, ZeroAxis) {
 TEST_F(BadUrdf, NanInOrigin) {
   const std::string text =
       arm_urdf(joint("j1", "a", "b", "revolute", "<origin xyz=\"0 nan 0.1\"/>") + joint("j2", "b", "c"));
-  expect(error(text), line_of(text, "<origin xyz=\"0 nan 0.1\"/>"), "joint[j1]/origin", "origin");
+  expect(error(text), line_of(text, "<origin xyz=\"0 nan 0.1\"/>"), "joint[j1]/origin",
+         "xyz: 'nan' is not a finite number");
 }
 
 TEST_F(BadUrdf, LowerAboveUpper) {
@@ -354,7 +355,8 @@ TEST_F(BadUrdf, NoVelocityLimit) {
   const std::string text =
       arm_urdf(joint("j1", "a", "b") + joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>",
                                              "<axis xyz=\"0 0 1\"/>", limit));
-  expect(error(text), line_of(text, limit), "joint[j2]/limit", "velocity");
+  // liburdfdom finds this one; its messages name the joint and the element.
+  expect(error(text), line_of(text, limit), "joint[j2]/limit", "liburdfdom: joint limit: no velocity");
 }
 
 TEST_F(BadUrdf, MimicJointOnTheChain) {
