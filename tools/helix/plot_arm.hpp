@@ -197,27 +197,27 @@ struct RobotOptions {
 
 template <int N>
 void plot_robot(const RobotOptions& o, const RobotDescription& robot, const ArmModel<N>& model) {
-    const JointVector<N> q = to_joint_vector<N>(joint_values(o.q, N, o.degrees, "q"));
-    const bool body = o.form == "body";
-    const Mat4 T_sb = fk(model, q);
-    // Body form: the same arm, but every coordinate in the tool frame {b} at q, and the screw
-    // axes are the body Jacobian's columns B_i(q) (J_s = Ad(T_sb) J_b).
-    const Mat4 T_view_s = body ? inverse_transform(T_sb) : Mat4(Mat4::Identity());
-    const Jacobian<N> screws = body ? jacobian_body(model, q) : jacobian_space(model, q);
-    double off_axis = 0.0;
-    const std::string arm = arm_json(robot, model, q, T_view_s, &screws, &off_axis);
-    if (off_axis > kOnAxisTolerance) {
-      throw std::runtime_error("joint origin off its screw axis by " + format_number(off_axis) + " m");
-    }
-    const std::string title =
-        !o.render.title.empty()
-            ? o.render.title
-            : robot.name + " at q = " + deg_list(q.data(), N) + " deg: " +
-                  (body ? "body form, in the tool frame {b}" : "space form, in the space frame {s}");
-    std::string json = "{\"kind\": \"robot\", \"title\": " + str(title) + ", \"form\": " + str(o.form) +
-                       ", \"frame\": " + str(body ? "b" : "s") + ", \"q_rad\": " + vec(q) +
-                       ", \"max_off_axis_m\": " + num(off_axis) + ", \"arm\": " + arm + "}\n";
-    render(o.render, "robot", json);
+  const JointVector<N> q = to_joint_vector<N>(joint_values(o.q, N, o.degrees, "q"));
+  const bool body = o.form == "body";
+  const Mat4 T_sb = fk(model, q);
+  // Body form: the same arm, but every coordinate in the tool frame {b} at q, and the screw
+  // axes are the body Jacobian's columns B_i(q) (J_s = Ad(T_sb) J_b).
+  const Mat4 T_view_s = body ? inverse_transform(T_sb) : Mat4(Mat4::Identity());
+  const Jacobian<N> screws = body ? jacobian_body(model, q) : jacobian_space(model, q);
+  double off_axis = 0.0;
+  const std::string arm = arm_json(robot, model, q, T_view_s, &screws, &off_axis);
+  if (off_axis > kOnAxisTolerance) {
+    throw std::runtime_error("joint origin off its screw axis by " + format_number(off_axis) + " m");
+  }
+  const std::string title =
+      !o.render.title.empty()
+          ? o.render.title
+          : robot.name + " at q = " + deg_list(q.data(), N) + " deg: " +
+                (body ? "body form, in the tool frame {b}" : "space form, in the space frame {s}");
+  std::string json = "{\"kind\": \"robot\", \"title\": " + str(title) + ", \"form\": " + str(o.form) +
+                     ", \"frame\": " + str(body ? "b" : "s") + ", \"q_rad\": " + vec(q) +
+                     ", \"max_off_axis_m\": " + num(off_axis) + ", \"arm\": " + arm + "}\n";
+  render(o.render, "robot", json);
 }
 
 // ---- helix plot ellipsoid ---------------------------------------------------------------------
@@ -232,19 +232,19 @@ std::string ellipsoid_json(const char* name, const char* unit, const Ellipsoid<R
 
 template <int N>
 void plot_ellipsoid(const RobotOptions& o, const RobotDescription& robot, const ArmModel<N>& model) {
-    const JointVector<N> q = to_joint_vector<N>(joint_values(o.q, N, o.degrees, "q"));
-    const bool body = o.form == "body";
-    const Manipulability m = manipulability(body ? jacobian_body(model, q) : jacobian_space(model, q));
-    const std::string title = !o.render.title.empty()
-                                  ? o.render.title
-                                  : "Manipulability ellipsoids of " + robot.name + " at q = " +
-                                        deg_list(q.data(), N) + " deg (" + o.form + " Jacobian)";
-    std::string json = "{\"kind\": \"ellipsoid\", \"title\": " + str(title) + ", \"form\": " + str(o.form) +
-                       ", \"frame\": " + str(body ? "b" : "s") + ", \"q_rad\": " + vec(q) +
-                       ", \"full\": " + ellipsoid_json("full", "", m.full) + ", \"panels\": [" +
-                       ellipsoid_json("angular", "rad/s", m.angular) + ", " +
-                       ellipsoid_json("linear", "m/s", m.linear) + "]}\n";
-    render(o.render, "ellipsoid", json);
+  const JointVector<N> q = to_joint_vector<N>(joint_values(o.q, N, o.degrees, "q"));
+  const bool body = o.form == "body";
+  const Manipulability m = manipulability(body ? jacobian_body(model, q) : jacobian_space(model, q));
+  const std::string title = !o.render.title.empty()
+                                ? o.render.title
+                                : "Manipulability ellipsoids of " + robot.name + " at q = " +
+                                      deg_list(q.data(), N) + " deg (" + o.form + " Jacobian)";
+  std::string json = "{\"kind\": \"ellipsoid\", \"title\": " + str(title) + ", \"form\": " + str(o.form) +
+                     ", \"frame\": " + str(body ? "b" : "s") + ", \"q_rad\": " + vec(q) +
+                     ", \"full\": " + ellipsoid_json("full", "", m.full) + ", \"panels\": [" +
+                     ellipsoid_json("angular", "rad/s", m.angular) + ", " +
+                     ellipsoid_json("linear", "m/s", m.linear) + "]}\n";
+  render(o.render, "ellipsoid", json);
 }
 
 // ---- helix plot reach -------------------------------------------------------------------------
@@ -327,27 +327,27 @@ struct ReachOptions {
 
 template <int N>
 void plot_reach(const ReachOptions& o, const RobotDescription& robot, const Trace& trace, const ArmModel<N>& model) {
-    if (trace.joint_count != N) {
-      throw InputError(o.trace, 1, "q", "the trace has " + std::to_string(trace.joint_count) +
-                                            " joints, the model " + std::to_string(N));
-    }
-    const Scene scene = make_scene(o.scene);
-    double mismatch = 0.0;
-    const std::string iterations = iterations_json<N>(robot, model, trace, &mismatch);
-    if (mismatch > 1e-6) {
-      std::fprintf(stderr, "helix plot reach: warning: the trace's tip differs from fk (tool %s) by %.3g m\n",
-                   model.tool_name.c_str(), mismatch);
-    }
-    std::string title = o.render.title;
-    if (title.empty()) {
-      title = (o.scene.reach_case.empty() ? std::string("Reach") : reach_case(o.scene.reach_case).title) +
-              (scene.walls.empty() ? "" : " with wall") + ": " + std::to_string(trace.rows.size() - 1) +
-              " iterations (" + std::filesystem::path(o.trace).filename().string() + ")";
-    }
-    std::string json = "{\"kind\": \"reach\", \"title\": " + str(title) + ", " + scene_json(scene) +
-                       ", \"max_drawn\": " + std::to_string(o.max_drawn) + ", \"tip_mismatch_m\": " +
-                       num(mismatch) + ", \"iterations\": " + iterations + "}\n";
-    render(o.render, "reach", json);
+  if (trace.joint_count != N) {
+    throw InputError(o.trace, 1, "q", "the trace has " + std::to_string(trace.joint_count) +
+                                          " joints, the model " + std::to_string(N));
+  }
+  const Scene scene = make_scene(o.scene);
+  double mismatch = 0.0;
+  const std::string iterations = iterations_json<N>(robot, model, trace, &mismatch);
+  if (mismatch > 1e-6) {
+    std::fprintf(stderr, "helix plot reach: warning: the trace's tip differs from fk (tool %s) by %.3g m\n",
+                 model.tool_name.c_str(), mismatch);
+  }
+  std::string title = o.render.title;
+  if (title.empty()) {
+    title = (o.scene.reach_case.empty() ? std::string("Reach") : reach_case(o.scene.reach_case).title) +
+            (scene.walls.empty() ? "" : " with wall") + ": " + std::to_string(trace.rows.size() - 1) +
+            " iterations (" + std::filesystem::path(o.trace).filename().string() + ")";
+  }
+  std::string json = "{\"kind\": \"reach\", \"title\": " + str(title) + ", " + scene_json(scene) +
+                     ", \"max_drawn\": " + std::to_string(o.max_drawn) + ", \"tip_mismatch_m\": " +
+                     num(mismatch) + ", \"iterations\": " + iterations + "}\n";
+  render(o.render, "reach", json);
 }
 
 }  // namespace helix::cli::plot
