@@ -14,7 +14,7 @@ namespace {
 const std::string kHelix = HELIX_BIN_DIR "/helix";
 const std::string kUrdf = HELIX_SOURCE_DIR "/tests/urdf/";
 
-struct Run {
+struct HelixRun {
   int exit_code = -1;
   std::string out;
   std::string err;
@@ -31,7 +31,7 @@ std::string read(const std::string& file) {
   return s.str();
 }
 
-Run helix(const std::string& args, const std::string& input = "") {
+HelixRun helix(const std::string& args, const std::string& input = "") {
   const std::string in = scratch().write("in.txt", input);
   const std::string out = scratch().file("out.txt");
   const std::string err = scratch().file("err.txt");
@@ -42,7 +42,7 @@ Run helix(const std::string& args, const std::string& input = "") {
 const std::string kUr5e = "--model " + kUrdf + "ur5e.urdf --base base_link --tip wrist_3_link";
 
 TEST(ModelCommand, ShowPrintsJointsLimitsScrewsHomeAndTools) {
-  const Run r = helix("model show " + kUr5e);
+  const HelixRun r = helix("model show " + kUr5e);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("model ur5e from " + kUrdf + "ur5e.urdf: 6 joints"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("shoulder_pan_joint"), std::string::npos) << r.out;
@@ -54,21 +54,21 @@ TEST(ModelCommand, ShowPrintsJointsLimitsScrewsHomeAndTools) {
   EXPECT_NE(r.out.find("wrist_3_link"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("camera_link"), std::string::npos) << r.out;
 
-  const Run gen3 = helix("model show --model " + kUrdf + "gen3.urdf --tip bracelet_link");
+  const HelixRun gen3 = helix("model show --model " + kUrdf + "gen3.urdf --tip bracelet_link");
   ASSERT_EQ(gen3.exit_code, 0) << gen3.err;
   EXPECT_NE(gen3.out.find("continuous none (continuous)"), std::string::npos) << gen3.out;
 }
 
 TEST(ModelCommand, KinematicsOnAUrdfAndOnItsImportAgree) {
   const std::string yaml = scratch().file("ur5e.yaml");
-  const Run imported =
+  const HelixRun imported =
       helix("model import " + kUrdf + "ur5e.urdf --base base_link --tip wrist_3_link --out " + yaml);
   ASSERT_EQ(imported.exit_code, 0) << imported.err;
   EXPECT_NE(imported.out.find("wrote " + yaml + ": 6 joints, 3 tools"), std::string::npos) << imported.out;
   const std::string q = "0.1 -1.2 1.3 -0.4 0.5 0.6\n-2 0.3 -0.4 2.5 -1 3\n";
   for (const char* query : {"fk", "jacobian"}) {
-    const Run from_urdf = helix(std::string("kin ") + query + " --batch --tool tool0 " + kUr5e, q);
-    const Run from_yaml = helix(std::string("kin ") + query + " --batch --tool tool0 --model " + yaml, q);
+    const HelixRun from_urdf = helix(std::string("kin ") + query + " --batch --tool tool0 " + kUr5e, q);
+    const HelixRun from_yaml = helix(std::string("kin ") + query + " --batch --tool tool0 --model " + yaml, q);
     ASSERT_EQ(from_urdf.exit_code, 0) << from_urdf.err;
     ASSERT_EQ(from_yaml.exit_code, 0) << from_yaml.err;
     EXPECT_FALSE(from_urdf.out.empty());
@@ -80,7 +80,7 @@ TEST(ModelCommand, KinematicsOnAUrdfAndOnItsImportAgree) {
 }
 
 TEST(ModelCommand, ImportToStandardOutput) {
-  const Run r = helix("model import " + kUrdf + "slider_arm.urdf --base base --tip wrist");
+  const HelixRun r = helix("model import " + kUrdf + "slider_arm.urdf --base base --tip wrist");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("type: continuous"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("type: prismatic"), std::string::npos) << r.out;
@@ -97,7 +97,7 @@ TEST(ModelCommand, EveryJointCountFromOneToEight) {
                              kLinks[6 - k] + " --tip wrist_3_link";
     std::string q;
     for (int i = 0; i < k; ++i) q += "0.1 ";
-    const Run r = helix(args, q + "\n");
+    const HelixRun r = helix(args, q + "\n");
     ASSERT_EQ(r.exit_code, 0) << k << ": " << r.err;
     std::istringstream numbers(r.out);
     int count = 0;
@@ -114,7 +114,7 @@ TEST(ModelCommand, EveryJointCountFromOneToEight) {
   const std::string file = scratch().write("eight.urdf", eight + "</robot>\n");
   for (const auto& [tip, q] :
        {std::pair<std::string, std::string>{"l7", "0 0 0 0 0 0 0"}, {"l8", "0 0 0 0 0 0 0 0"}}) {
-    const Run r = helix("kin jacobian --batch --model " + file + " --tip " + tip, q + "\n");
+    const HelixRun r = helix("kin jacobian --batch --model " + file + " --tip " + tip, q + "\n");
     ASSERT_EQ(r.exit_code, 0) << tip << ": " << r.err;
     std::istringstream numbers(r.out);
     int count = 0;
@@ -130,13 +130,13 @@ TEST(ModelCommand, BadUrdfIsRefusedWithFileLineAndElement) {
       "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/>\n    <child link=\"b\"/>\n"
       "    <axis xyz=\"0 0 0\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"1\"/>\n  "
       "</joint>\n</robot>\n");
-  const Run r = helix("kin fk --model " + file + " --tip b 0");
+  const HelixRun r = helix("kin fk --model " + file + " --tip b 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "helix: " + file + ":8: 'joint[j]/axis': a zero axis (xyz must give a direction)\n");
-  const Run no_tip = helix("model show --model " + kUrdf + "ur5e.urdf");
+  const HelixRun no_tip = helix("model show --model " + kUrdf + "ur5e.urdf");
   EXPECT_EQ(no_tip.exit_code, 2);
   EXPECT_NE(no_tip.err.find("'tip_link': name the tip link"), std::string::npos) << no_tip.err;
-  const Run yaml_with_tip = helix("model show --tip wrist_3_link");
+  const HelixRun yaml_with_tip = helix("model show --tip wrist_3_link");
   EXPECT_EQ(yaml_with_tip.exit_code, 2);
   EXPECT_NE(yaml_with_tip.err.find("is for a URDF model"), std::string::npos) << yaml_with_tip.err;
 }
