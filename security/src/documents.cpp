@@ -10,7 +10,8 @@ namespace {
 // The topics helixd creates (runtime/dds/dds_controller_io.cpp). The external driver's
 // topics (<prefix>/driver/...) are not granted: a secure set-up runs the simulated backend or
 // a driver added to the documents by hand.
-const std::vector<std::string> kStreams = {"joint_state", "joint_command", "controller_status"};
+constexpr const char* kStatus = "controller_status";
+const std::vector<std::string> kStreams = {"joint_state", "joint_command", kStatus};
 constexpr const char* kRequest = "motion_request";
 constexpr const char* kReply = "motion_reply";
 
@@ -74,7 +75,9 @@ TopicGrants grants_for(Role role) {
     case Role::kDaemon:
       grants.publish = kStreams;
       grants.publish.push_back(kReply);
-      grants.subscribe = {kRequest};
+      // controller_status too: helixd watches for a second daemon on its prefix
+      // (runtime/dds/daemon_presence.hpp) and faults when one appears.
+      grants.subscribe = {kRequest, kStatus};
       break;
     case Role::kOperator:
       grants.publish = {kRequest};

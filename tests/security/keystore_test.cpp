@@ -203,7 +203,7 @@ TEST_F(Keystore, EachRoleIsGrantedItsTopicsAndNothingElse) {
   EXPECT_EQ(daemon.subject, "CN=helixd,OU=daemon,O=helix");
   EXPECT_EQ(daemon.publish, (std::set<std::string>{"arm1/joint_state", "arm1/joint_command",
                                                     "arm1/controller_status", "arm1/motion_reply"}));
-  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request"}));
+  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request", "arm1/controller_status"}));
   const Grant op = read_grant(path("op/permissions.xml"));
   EXPECT_EQ(op.subject, "CN=op,OU=operator,O=helix");
   EXPECT_EQ(op.publish, (std::set<std::string>{"arm1/motion_request"}));

@@ -13,6 +13,7 @@ namespace helix::security {
 // What a participant may do on helixd's topics.
 enum class Role {
   kDaemon,    // helixd: publishes state, command, status and replies; subscribes to requests
+              // and to the status (a second daemon on the prefix)
   kOperator,  // publishes motion requests; subscribes to everything helixd publishes
   kObserver,  // subscribes to the state, command and status streams only
 };
