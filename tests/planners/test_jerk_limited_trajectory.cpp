@@ -4,7 +4,8 @@
 // brakes, position limits, bad input, replanning every tick, allocation.
 //
 // HELIX_OTG_PROBLEMS (default 200000) sets the random problem count; HELIX_OTG_SAMPLE_EVERY
-// (default 40) which of them are also sampled every 0.1 ms through at() (1: all).
+// (default 400) which of them are also sampled every 0.1 ms through at() (1: all; each sampled
+// problem costs about as much as a hundred that are not).
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -187,7 +188,7 @@ bool can_stay_inside(double v, double a, double v_max, double a_max, double j_ma
 
 TEST(JerkLimitedTrajectory, SeededRandomProblems) {
   const long problems = env_count("HELIX_OTG_PROBLEMS", 200000);
-  const long sample_every = std::max(1L, env_count("HELIX_OTG_SAMPLE_EVERY", 40));
+  const long sample_every = std::max(1L, env_count("HELIX_OTG_SAMPLE_EVERY", 400));
   const std::array<Profile, 2> profiles{load_profile("panda-fci.yaml"), load_profile("fr3.yaml")};
   std::mt19937_64 rng(20240612);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -532,17 +533,18 @@ TEST(JerkLimitedTrajectory, PhaseSynchronisedMotionIsAStraightLine) {
 // Replanning every tick from the last command continues the same motion: the limiting joint's
 // remaining time drops by one tick each time, and the stream passes Franka's checks.
 TEST(JerkLimitedTrajectory, ReplanningEveryTick) {
-  const Profile p = load_profile("panda-fci.yaml");
+  const std::array<Profile, 2> profiles{load_profile("panda-fci.yaml"), load_profile("fr3.yaml")};
   const double dt = 1e-3;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int n = 0; n < 40; ++n) {
+  for (int n = 0; n < 100; ++n) {
+    const Profile& p = profiles[static_cast<size_t>(n % 2)];
     OtgState<7> s;
     Vec7 target;
     for (int i = 0; i < 7; ++i) {
       s.q(i) = p.q_min(i) + 0.2 + (p.q_max(i) - p.q_min(i) - 0.4) * unit(rng);
       target(i) = p.q_min(i) + (p.q_max(i) - p.q_min(i)) * unit(rng);
-      if (n % 2) {
+      if (n % 4 >= 2) {
         do {
           s.dq(i) = 0.5 * p.limits.v_max(i) * (2.0 * unit(rng) - 1.0);
           s.ddq(i) = p.limits.a_max(i) * (2.0 * unit(rng) - 1.0);
