@@ -17,19 +17,19 @@ namespace {
 const std::string kHelix = HELIX_BIN_DIR "/helix";
 const std::string kFci = HELIX_SOURCE_DIR "/config/panda-fci.yaml";
 
-struct Run {
+struct TrajRun {
   int exit_code = -1;
   std::vector<std::string> lines;
   std::string stderr_text;
 };
 
-Run run_traj(const std::string& args, const std::string& input = "") {
+TrajRun run_traj(const std::string& args, const std::string& input = "") {
   const helix::testing::TempDir dir("helix-traj-test");
   const std::string in_file = dir.write("in.txt", input);
   const std::string out_file = dir.file("out.txt");
   const std::string err_file = dir.file("err.txt");
   const int status = std::system((kHelix + " traj " + args + " <" + in_file + " >" + out_file + " 2>" + err_file).c_str());
-  Run run;
+  TrajRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream out(out_file);
   for (std::string line; std::getline(out, line);) run.lines.push_back(line);
@@ -50,7 +50,7 @@ std::vector<std::string> split(const std::string& line, char sep = ' ') {
 
 // libfranka's margins on the Panda's published limits (include/franka/rate_limiting.h).
 TEST(TrajCommand, LimitsAreFrankasAfterLibfrankasMargins) {
-  const Run run = run_traj("--model " + kFci + " --limits");
+  const TrajRun run = run_traj("--model " + kFci + " --limits");
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   ASSERT_EQ(run.lines.size(), 3u);
   const double v[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
@@ -75,7 +75,7 @@ TEST(TrajCommand, BatchPrintsOneAnswerPerLine) {
   const std::string start = "0 0 0 -1.5 0 1.5 0  ";
   const std::string input = "# q0 dq0 ddq0 qT\n" + start + rest7 + "0.5 0.2 -0.3 -1 0.1 2 0.4\n" + start + rest7 +
                             "0.5 0.2 -0.3 -1 0.1 2 0.4\n" + start + rest7 + "3.5 0 0 -1.5 0 1.5 0\n";
-  const Run run = run_traj("--model " + kFci + " --batch", input);
+  const TrajRun run = run_traj("--model " + kFci + " --batch", input);
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   ASSERT_EQ(run.lines.size(), 3u);
   const std::vector<std::string> ok = split(run.lines[0]);
@@ -87,7 +87,7 @@ TEST(TrajCommand, BatchPrintsOneAnswerPerLine) {
 }
 
 TEST(TrajCommand, BatchStopsAtABadLine) {
-  const Run run = run_traj("--model " + kFci + " --batch", "0 0 0\n");
+  const TrajRun run = run_traj("--model " + kFci + " --batch", "0 0 0\n");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.stderr_text.find("<stdin>:1"), std::string::npos) << run.stderr_text;
   EXPECT_NE(run.stderr_text.find("expected 28 numbers, got 3"), std::string::npos) << run.stderr_text;
@@ -96,7 +96,7 @@ TEST(TrajCommand, BatchStopsAtABadLine) {
 TEST(TrajCommand, MotionCsvStartsAtTheStartEndsAtTheTargetAndPassesTheChecks) {
   const helix::testing::TempDir dir("helix-traj-csv");
   const std::string csv = dir.file("move.csv");
-  const Run run = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --csv " + csv +
+  const TrajRun run = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --csv " + csv +
                            " --check");
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   ASSERT_EQ(run.lines.size(), 2u);
@@ -129,19 +129,19 @@ TEST(TrajCommand, MotionCsvStartsAtTheStartEndsAtTheTargetAndPassesTheChecks) {
 }
 
 TEST(TrajCommand, AMovingStartFailsTheStartCondition) {
-  const Run run = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --from-vel 0.5 0 0 0 0 0 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --check");
+  const TrajRun run = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --from-vel 0.5 0 0 0 0 0 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --check");
   EXPECT_EQ(run.exit_code, 1) << run.stderr_text;
   ASSERT_EQ(run.lines.size(), 2u);
   EXPECT_EQ(run.lines[1].rfind("check velocity 0 acceleration 0 jerk 0 start 1 end 0 ", 0), 0u) << run.lines[1];
 }
 
 TEST(TrajCommand, DegreesOnTheCommandLine) {
-  const Run rad = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0 0 -1.5 0 1.5 0");
+  const TrajRun rad = run_traj("--model " + kFci + " --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0 0 -1.5 0 1.5 0");
   const double k = 180.0 / 3.14159265358979323846;
   char deg[256];
   std::snprintf(deg, sizeof deg, "--from 0 0 0 %.17g 0 %.17g 0 --to %.17g 0 0 %.17g 0 %.17g 0 --deg", -1.5 * k, 1.5 * k,
                 0.5 * k, -1.5 * k, 1.5 * k);
-  const Run degrees = run_traj("--model " + kFci + " " + deg);
+  const TrajRun degrees = run_traj("--model " + kFci + " " + deg);
   ASSERT_EQ(rad.exit_code, 0) << rad.stderr_text;
   ASSERT_EQ(degrees.exit_code, 0) << degrees.stderr_text;
   EXPECT_NEAR(std::stod(split(rad.lines[0])[1]), std::stod(split(degrees.lines[0])[1]), 1e-12);
@@ -160,7 +160,7 @@ TEST(TrajCommand, BadInputIsOneLineAndExitTwo) {
       {"--from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 nan", "--to"},
   };
   for (const Case& c : cases) {
-    const Run run = run_traj("--model " + kFci + " " + c.args);
+    const TrajRun run = run_traj("--model " + kFci + " " + c.args);
     EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.stderr_text;
     EXPECT_NE(run.stderr_text.find(c.phrase), std::string::npos) << c.args << ": " << run.stderr_text;
     EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1) << run.stderr_text;
@@ -169,7 +169,7 @@ TEST(TrajCommand, BadInputIsOneLineAndExitTwo) {
 
 TEST(TrajCommand, AMotionLeavingTheRangeIsRefused) {
   // A1 at 2.8 rad moving at 2 rad/s toward its limit 2.8973: it cannot stop in time.
-  const Run run = run_traj("--model " + kFci + " --from 2.8 0 0 -1.5 0 1.5 0 --from-vel 2 0 0 0 0 0 0 --to 2.85 0 0 -1.5 0 1.5 0");
+  const TrajRun run = run_traj("--model " + kFci + " --from 2.8 0 0 -1.5 0 1.5 0 --from-vel 2 0 0 0 0 0 0 --to 2.85 0 0 -1.5 0 1.5 0");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.stderr_text.find("refused: position_limit_exceeded"), std::string::npos) << run.stderr_text;
 }

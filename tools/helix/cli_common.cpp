@@ -12,7 +12,7 @@ namespace helix::cli {
 
 void add_model_options(CLI::App& app, ModelOptions& options) {
   options.config = HELIX_DEFAULT_CONFIG;
-  app.add_option("--config", options.config, "robot model file (YAML)")->capture_default_str();
+  app.add_option("--config,--model", options.config, "robot model file (YAML)")->capture_default_str();
   app.add_option("--tool", options.tool, "tool from the model file (default: the file's default_tool)");
 }
 

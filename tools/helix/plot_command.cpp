@@ -483,6 +483,14 @@ void run_traj_plot(const TrajPlotOptions& o) {
       throw InputError(robot.source, 0, "joints", "the model gives no acceleration and jerk limits");
     }
     const double dt = rows.size() > 1 ? rows[1].t - rows[0].t : 1e-3;
+    // Then three ticks holding the last row, as the arm does after the end: the differences
+    // return to 0 (what the end check looks at).
+    std::vector<TrajRow> held = rows;
+    for (int k = 1; k <= 3; ++k) {
+      TrajRow r = rows.back();
+      r.t += k * dt;
+      held.push_back(r);
+    }
     std::string t = "[", series;
     double peak[3] = {0.0, 0.0, 0.0};
     std::vector<std::string> v(N, "["), a(N, "["), j(N, "[");
@@ -492,8 +500,8 @@ void run_traj_plot(const TrajPlotOptions& o) {
       // The row before the first: the start's velocity and acceleration continued backward.
       dq_prev = rows[0].dq[static_cast<size_t>(i)] - 0.5 * dt * rows[0].ddq[static_cast<size_t>(i)];
       ddq_prev = rows[0].ddq[static_cast<size_t>(i)];
-      for (size_t k = 1; k < rows.size(); ++k) {
-        const double dq = (rows[k].q[static_cast<size_t>(i)] - rows[k - 1].q[static_cast<size_t>(i)]) / dt;
+      for (size_t k = 1; k < held.size(); ++k) {
+        const double dq = (held[k].q[static_cast<size_t>(i)] - held[k - 1].q[static_cast<size_t>(i)]) / dt;
         const double ddq = (dq - dq_prev) / dt;
         const double dddq = (ddq - ddq_prev) / dt;
         const double ratio[3] = {dq / limits[0], ddq / limits[1], dddq / limits[2]};
@@ -502,7 +510,7 @@ void run_traj_plot(const TrajPlotOptions& o) {
         v[static_cast<size_t>(i)] += sep + num(ratio[0]);
         a[static_cast<size_t>(i)] += sep + num(ratio[1]);
         j[static_cast<size_t>(i)] += sep + num(ratio[2]);
-        if (i == 0) t += sep + num(rows[k].t);
+        if (i == 0) t += sep + num(held[k].t);
         dq_prev = dq;
         ddq_prev = ddq;
       }
@@ -511,10 +519,11 @@ void run_traj_plot(const TrajPlotOptions& o) {
                 num(limits[2]) + ", \"velocity\": " + v[static_cast<size_t>(i)] + "], \"acceleration\": " +
                 a[static_cast<size_t>(i)] + "], \"jerk\": " + j[static_cast<size_t>(i)] + "]}";
     }
+    char timing[64];
+    std::snprintf(timing, sizeof timing, ", %.4g s at %.4g Hz", rows.back().t, 1.0 / dt);
     const std::string title = !o.render.title.empty()
                                   ? o.render.title
-                                  : robot.name + ": " + std::filesystem::path(o.csv).filename().string() + ", " +
-                                        format_number(rows.back().t) + " s at " + format_number(1.0 / dt) + " Hz";
+                                  : robot.name + ": " + std::filesystem::path(o.csv).filename().string() + timing;
     std::string json = "{\"kind\": \"traj\", \"title\": " + str(title) + ", \"dt\": " + num(dt) + ", \"t\": " + t +
                        "], \"peak\": [" + num(peak[0]) + ", " + num(peak[1]) + ", " + num(peak[2]) +
                        "], \"joints\": [" + series + "]}\n";

@@ -199,9 +199,7 @@ void register_traj_command(CLI::App& app) {
   auto options = std::make_shared<TrajOptions>();
   CLI::App* traj = app.add_subcommand(
       "traj", "jerk-limited trajectories on the model's limits (after its margins) and Franka's signal checks");
-  options->model.config = HELIX_DEFAULT_CONFIG;
-  traj->add_option("--model,--config", options->model.config, "robot model file (YAML)")->capture_default_str();
-  traj->add_option("--tool", options->model.tool, "tool from the model file (default: the file's default_tool)");
+  add_model_options(*traj, options->model);
   traj->add_flag("--limits", options->limits, "print the limits the generator uses: v_max, a_max, j_max lines");
   traj->add_flag("--batch", options->batch,
                  "read 'q0 dq0 ddq0 qT' (4N numbers) a line from stdin; print 'ok DURATION_S' or 'fail STATUS'");

@@ -25,5 +25,9 @@ $bin/helix plot reach --trace "$work/forward_wall.csv" --case forward --seed-wal
 for c in forward side backward; do
   $bin/helix plot compare --case $c --out "$work/compare_$c"
 done
+# A jerk-limited move on Franka's FCI limits: velocity, acceleration and jerk against them.
+$bin/helix traj --model config/panda-fci.yaml --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 \
+  --csv "$work/move.csv" --check
+$bin/helix plot traj --model config/panda-fci.yaml --csv "$work/move.csv" --out "$work/traj_panda_fci"
 cp "$work"/*.png "$out"/
 ls -la "$out"/*.png
