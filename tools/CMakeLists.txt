@@ -8,11 +8,14 @@ add_executable(helix
   helix/calib_command.cpp
   helix/plot_command.cpp
   helix/model_command.cpp
+  helix/security_command.cpp
+  helix/traj_command.cpp
+  helix/traj_csv.cpp
   helix/trace_csv.cpp)
 # Each subcommand's work on ArmModel<N>, one translation unit per (subcommand, joint count), so
 # they compile in parallel (helix/cli_common.hpp, with_arm_model).
 foreach(joints RANGE 1 8)
-  foreach(command kin ik reach plot)
+  foreach(command kin ik reach plot traj)
     string(TOUPPER ${command} upper)
     set(source ${CMAKE_CURRENT_BINARY_DIR}/helix_arm/${command}_${joints}.cpp)
     file(CONFIGURE OUTPUT ${source} CONTENT
@@ -21,8 +24,10 @@ foreach(joints RANGE 1 8)
   endforeach()
 endforeach()
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/helix)
-target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config CLI11::CLI11)
-target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
+target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config
+  helix::security CLI11::CLI11)
+target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml"
+  HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
 # python3-matplotlib; a python3 earlier on PATH (pyenv) may not, hence the absolute path.
 set(HELIX_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib for helix plot")

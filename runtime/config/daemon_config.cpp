@@ -45,7 +45,9 @@ std::vector<double> read_per_joint(const YamlField& block, const std::string& ra
 }
 
 // robot_model: {urdf: FILE, base_link: B, tip_link: T, limits: {...}}. URDF carries position
-// and velocity limits; what it does not carry (acceleration) comes from the limits block.
+// and velocity limits; what it does not carry (acceleration, and jerk for the jerk-limited
+// generator) comes from the limits block, per joint in the chain's order, under the keys a
+// helix model file gives per joint (config/panda-fci.yaml).
 void read_urdf_robot_model(const YamlField& m, DaemonConfig& c) {
   m.expect_only_keys({"urdf", "base_link", "tip_link", "limits"});
   const YamlField f = m["urdf"];
@@ -55,11 +57,18 @@ void read_urdf_robot_model(const YamlField& m, DaemonConfig& c) {
   c.robot = load_urdf_model(c.robot_model_file, base, m["tip_link"].as_string());
   if (!m.has("limits")) return;
   const YamlField l = m["limits"];
-  l.expect_only_keys({"acceleration_rad_s2", "acceleration_deg_s2"});
-  if (!l.has("acceleration_rad_s2") && !l.has("acceleration_deg_s2")) return;
-  const std::vector<double> a = read_per_joint(l, "acceleration_rad_s2", "acceleration_deg_s2", c.robot.joints.size());
-  for (size_t i = 0; i < a.size(); ++i) c.robot.joints[i].a_max_rad_s2 = a[i];
-  c.robot.has_acceleration_limits = true;
+  l.expect_only_keys({"acceleration_limit_rad_s2", "acceleration_limit_deg_s2", "jerk_limit_rad_s3", "jerk_limit_deg_s3"});
+  const size_t n = c.robot.joints.size();
+  if (l.has("acceleration_limit_rad_s2") || l.has("acceleration_limit_deg_s2")) {
+    const std::vector<double> a = read_per_joint(l, "acceleration_limit_rad_s2", "acceleration_limit_deg_s2", n);
+    for (size_t i = 0; i < n; ++i) c.robot.joints[i].a_max_rad_s2 = a[i];
+    c.robot.has_acceleration_limits = true;
+  }
+  if (l.has("jerk_limit_rad_s3") || l.has("jerk_limit_deg_s3")) {
+    const std::vector<double> j = read_per_joint(l, "jerk_limit_rad_s3", "jerk_limit_deg_s3", n);
+    for (size_t i = 0; i < n; ++i) c.robot.joints[i].j_max_rad_s3 = j[i];
+    c.robot.has_jerk_limits = true;
+  }
 }
 
 void read_simulated_arm(const YamlField& s, DaemonConfig& c) {
@@ -120,9 +129,12 @@ void read_motion(const YamlField& m, DaemonConfig& c) {
 }
 
 void read_watchdog(const YamlField& w, DaemonConfig& c) {
-  w.expect_only_keys({"max_consecutive_overruns", "stale_state_timeout_s"});
+  w.expect_only_keys({"max_consecutive_overruns", "stale_state_timeout_s", "tracking_error_limit_rad"});
   if (w.has("max_consecutive_overruns")) c.max_consecutive_overruns = read_positive_int(w["max_consecutive_overruns"]);
   if (w.has("stale_state_timeout_s")) c.stale_state_timeout_s = w["stale_state_timeout_s"].as_positive_double();
+  if (w.has("tracking_error_limit_rad")) {
+    c.tracking_error_limit_rad = w["tracking_error_limit_rad"].as_positive_double();
+  }
 }
 
 void read_dds(const YamlField& d, DaemonConfig& c) {

@@ -43,6 +43,11 @@ std::string robot_model_yaml(const RobotDescription& robot, const std::string& o
       "# Product-of-Exponentials form: space screw axes [omega; v] at q = 0, lengths in metres,\n"
       "# angles in radians; numbers to 17 digits so the file loads to the same model bit for bit.\n";
   out += "name: " + quoted(robot.name) + "\n\n";
+  if (robot.command_rate_hz > 0.0) out += "command_rate_hz: " + number(robot.command_rate_hz) + "\n\n";
+  if (robot.margins.limit_eps != 0.0 || robot.margins.lost_packets != 0.0) {
+    out += "limit_margins: {limit_eps: " + number(robot.margins.limit_eps) +
+           ", lost_packets: " + number(robot.margins.lost_packets) + "}\n\n";
+  }
   out += "# Flange pose at q = 0.\nhome:\n";
   for (int r = 0; r < 4; ++r) out += "  - " + row(robot.M_flange, r, 4) + "\n";
   out += "\njoints:\n";
@@ -59,6 +64,7 @@ std::string robot_model_yaml(const RobotDescription& robot, const std::string& o
     }
     out += ", velocity_limit_rad_s: " + number(j.v_max_rad_s);
     if (robot.has_acceleration_limits) out += ", acceleration_limit_rad_s2: " + number(j.a_max_rad_s2);
+    if (robot.has_jerk_limits) out += ", jerk_limit_rad_s3: " + number(j.j_max_rad_s3);
     out += "}\n";
   }
   out +=

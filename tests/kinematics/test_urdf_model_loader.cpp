@@ -198,6 +198,30 @@ TEST(UrdfModel, ImportWritesYamlThatLoadsToTheSameModel) {
   expect_import_round_trip<4>("slider_arm.urdf", "base", "wrist");
 }
 
+// A YAML model with everything the jerk-limited planners read (config/panda-fci.yaml: jerk and
+// acceleration limits, margins, command rate) keeps all of it through the writer.
+TEST(UrdfModel, WriterKeepsAccelerationJerkMarginsAndCommandRate) {
+  const RobotDescription fci = config::load_robot_model(HELIX_SOURCE_DIR "/config/panda-fci.yaml");
+  ASSERT_TRUE(fci.has_acceleration_limits && fci.has_jerk_limits);
+  const testing::TempFile yaml("fci.yaml");
+  yaml.write(config::robot_model_yaml(fci, "written from config/panda-fci.yaml"));
+  const RobotDescription loaded = config::load_robot_model(yaml.path());
+  EXPECT_TRUE(loaded.has_acceleration_limits);
+  EXPECT_TRUE(loaded.has_jerk_limits);
+  EXPECT_EQ(loaded.command_rate_hz, fci.command_rate_hz);
+  EXPECT_EQ(loaded.margins.limit_eps, fci.margins.limit_eps);
+  EXPECT_EQ(loaded.margins.lost_packets, fci.margins.lost_packets);
+  ASSERT_EQ(loaded.joints.size(), fci.joints.size());
+  for (size_t i = 0; i < fci.joints.size(); ++i) {
+    EXPECT_EQ(loaded.joints[i].a_max_rad_s2, fci.joints[i].a_max_rad_s2) << i;
+    EXPECT_EQ(loaded.joints[i].j_max_rad_s3, fci.joints[i].j_max_rad_s3) << i;
+  }
+  const PlanningLimits<7> a = planning_limits(make_arm_model<7>(fci, "flange"));
+  const PlanningLimits<7> b = planning_limits(make_arm_model<7>(loaded, "flange"));
+  EXPECT_TRUE(a.v_max_rad_s == b.v_max_rad_s);
+  EXPECT_TRUE(*a.j_max_rad_s3 == *b.j_max_rad_s3);
+}
+
 // ---- bad files ----------------------------------------------------------------------------------
 
 // A two-joint arm (links a, b, c) with `joints` in place of its joints.

@@ -45,16 +45,25 @@ InputError config_error(const std::string& text) {
   return InputError("", 0, "", "");
 }
 
-TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationLimits) {
+TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationAndJerkLimits) {
   const std::string file = scratch().write(
       "ur5e.yaml", "robot_model:\n  urdf: " + kUrdf +
                        "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
-                       "  limits: {acceleration_deg_s2: [100, 100, 100, 200, 200, 300]}\ntool: tool0\n");
+                       "  limits:\n    acceleration_limit_deg_s2: [100, 100, 100, 200, 200, 300]\n"
+                       "    jerk_limit_rad_s3: [1000, 1000, 1000, 2000, 2000, 4000]\ntool: tool0\n");
   const config::DaemonConfig c = config::load_daemon_config(file);
   ASSERT_EQ(c.joint_count(), 6);
   EXPECT_EQ(c.robot.joints[0].name, "shoulder_pan_joint");
   EXPECT_TRUE(c.robot.has_acceleration_limits);
   EXPECT_NEAR(c.robot.joints[5].a_max_rad_s2, 300.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_TRUE(c.robot.has_jerk_limits);
+  EXPECT_EQ(c.robot.joints[3].j_max_rad_s3, 2000.0);
+  EXPECT_EQ(c.robot.joints[5].j_max_rad_s3, 4000.0);
+  // What the jerk-limited generator plans with: both limits reach the model.
+  const ArmModel<6> model = make_arm_model<6>(c.robot, c.tool);
+  const PlanningLimits<6> plan = planning_limits(model);
+  ASSERT_TRUE(plan.a_max_rad_s2 && plan.j_max_rad_s3);
+  EXPECT_EQ((*plan.j_max_rad_s3)(5), 4000.0);
   EXPECT_EQ(c.robot.joints[0].v_max_rad_s, 3.141592653589793);
   EXPECT_EQ(c.tool, "tool0");
   // Mid-range start: 0 for every joint of the UR5e (+-2 pi), and 0 for a continuous joint.
@@ -68,10 +77,17 @@ TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationLimits) {
 TEST(UrdfDaemonConfig, BadRobotModelBlocksNameLineAndKey) {
   InputError e = config_error("robot_model:\n  urdf: " + kUrdf +
                               "ur5e.urdf\n  tip_link: wrist_3_link\n"
-                              "  limits: {acceleration_rad_s2: [1, 2, 3]}\n");
+                              "  limits: {acceleration_limit_rad_s2: [1, 2, 3]}\n");
   EXPECT_EQ(e.line(), 4) << e.what();
-  EXPECT_EQ(e.field(), "robot_model.limits.acceleration_rad_s2") << e.what();
+  EXPECT_EQ(e.field(), "robot_model.limits.acceleration_limit_rad_s2") << e.what();
   EXPECT_NE(std::string(e.what()).find("expected 6 numbers, got 3"), std::string::npos) << e.what();
+
+  e = config_error("robot_model:\n  urdf: " + kUrdf +
+                   "ur5e.urdf\n  tip_link: wrist_3_link\n"
+                   "  limits:\n    jerk_limit_rad_s3: [1, 1, 1, 1, 0, 1]\n");
+  EXPECT_EQ(e.line(), 5) << e.what();
+  EXPECT_NE(e.field().find("robot_model.limits.jerk_limit_rad_s3"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("must be positive"), std::string::npos) << e.what();
 
   e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, tip: wrist_3_link}\n");
   EXPECT_EQ(e.field(), "robot_model.tip") << e.what();

@@ -11,5 +11,7 @@ void register_ik_command(CLI::App& app);
 void register_calib_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 void register_model_command(CLI::App& app);
+void register_security_command(CLI::App& app);
+void register_traj_command(CLI::App& app);
 
 }  // namespace helix::cli

@@ -1,9 +1,12 @@
 // `helix ik --batch`: inverse kinematics for one target pose per stdin line (16 numbers, T
 // row-major), one answer line per target: ok|fail STATUS ITERATIONS POS_ERR ROT_ERR q1 ... qN.
+// --method analytic (panda-like and ur-like arms): the closed form, the solution nearest the
+// seed (over q7's range, or at --q7); with --all, every branch instead: branch K ok|fail STATUS
+// q1 ... qN, eight lines a target.
 #include <memory>
 
-#include "ik_arm.hpp"
 #include "commands.hpp"
+#include "ik_arm.hpp"
 
 namespace helix::cli {
 namespace {
@@ -24,9 +27,14 @@ void register_ik_command(CLI::App& app) {
       "ik", "inverse kinematics, one target per stdin line (16 numbers, T row-major); prints "
             "'ok|fail STATUS ITERATIONS POS_ERR ROT_ERR q1 ... qN' per target");
   add_model_options(*ik, options->model);
-  ik->add_option("--method", options->method, "solver: best (limits, restarts) or the seed's newton, transpose, redundancy, dls")
-      ->check(CLI::IsMember({"newton", "transpose", "redundancy", "dls", "best"}))
+  ik->add_option("--method", options->method,
+                 "solver: best (limits, restarts; closed-form start on panda-like and ur-like arms), analytic "
+                 "(closed form only), or the seed's newton, transpose, redundancy, dls")
+      ->check(CLI::IsMember({"newton", "transpose", "redundancy", "dls", "best", "analytic"}))
       ->capture_default_str();
+  ik->add_option("--q7", options->q7, "analytic: solve at this q7 (rad) instead of searching q7's range");
+  ik->add_flag("--all", options->all,
+               "analytic: print every branch at --q7 (default: the seed's q7), 'branch K ok|fail STATUS q1 ... qN'");
   ik->add_option("--seed", options->seed, "start configuration q1 ... qN in radians (default: middle of the joint ranges)")
       ->expected(1, 64);
   ik->add_flag("--batch", options->batch, "read targets from stdin ('#' starts a comment)");

@@ -11,6 +11,7 @@
 #include "config/model_source.hpp"
 #include "config/robot_model_writer.hpp"
 #include "helix/calibration/atomic_file.hpp"
+#include "helix/planners/arm_family.hpp"
 
 namespace helix::cli {
 namespace {
@@ -48,8 +49,13 @@ void show(const ModelOptions& o) {
   const RobotDescription robot = load_model(o);
   const size_t n = robot.joints.size();
   std::printf("model %s from %s: %zu joints\n", robot.name.c_str(), robot.source.c_str(), n);
-  std::printf("  %-3s %-24s %-10s %-28s %-14s%s\n", "#", "joint", "type", "position limits", "velocity",
-              robot.has_acceleration_limits ? " acceleration" : "");
+  // The family decides which closed-form IK (helix ik --method analytic, best's start) applies.
+  with_arm_model(robot, o.tool, [](const auto& model) {
+    const ArmFamilyReport family = detect_arm_family(model);
+    std::printf("arm family: %s (%s)\n", to_string(family.family), family.detail.c_str());
+  });
+  std::printf("  %-3s %-24s %-10s %-28s %-14s%s%s\n", "#", "joint", "type", "position limits", "velocity",
+              robot.has_acceleration_limits ? " acceleration      " : "", robot.has_jerk_limits ? " jerk" : "");
   for (size_t i = 0; i < n; ++i) {
     const JointDescription& j = robot.joints[i];
     char velocity[32];
@@ -59,8 +65,12 @@ void show(const ModelOptions& o) {
                 : j.revolute ? "revolute"
                              : "prismatic",
                 limits_text(j).c_str(), velocity);
-    if (robot.has_acceleration_limits)
-      std::printf(" %.6g %s", j.a_max_rad_s2, j.revolute ? "rad/s^2" : "m/s^2");
+    if (robot.has_acceleration_limits) {
+      char acceleration[32];
+      std::snprintf(acceleration, sizeof acceleration, "%.6g %s", j.a_max_rad_s2, j.revolute ? "rad/s^2" : "m/s^2");
+      std::printf(" %-18s", acceleration);
+    }
+    if (robot.has_jerk_limits) std::printf(" %.6g %s", j.j_max_rad_s3, j.revolute ? "rad/s^3" : "m/s^3");
     std::printf("\n");
   }
   std::printf(

@@ -1,5 +1,5 @@
-// `helix plot robot|ellipsoid|reach|compare`: pictures of the kinematics and of the chapter 3
-// controllers. Every number is computed here, by the C++ core, and written to a small JSON file;
+// `helix plot robot|ellipsoid|reach|compare|traj`: pictures of the kinematics, of the chapter 3
+// controllers and of jerk-limited motions against the limits. Every number is computed here, by the C++ core, and written to a small JSON file;
 // tools/plot/helix_plot.py (matplotlib) only draws it, into PREFIX.png and PREFIX.svg.
 #include <fcntl.h>
 #include <spawn.h>
@@ -137,10 +137,18 @@ void run_compare(const CompareOptions& o) {
   render(o.render, "compare", json);
 }
 
+void run_traj_plot(const TrajPlotOptions& o) {
+  const RobotDescription robot = load_model(o.render.model);
+  int joints = 0;
+  const std::vector<TrajRow> rows = read_traj_csv(o.csv, joints);
+  with_arm_model(robot, o.render.model.tool, [&](const auto& model) { plot_traj(o, robot, rows, joints, model); });
+}
+
 }  // namespace
 
 void register_plot_command(CLI::App& app) {
-  CLI::App* plot = app.add_subcommand("plot", "pictures (PNG and SVG): arm and screw axes, ellipsoids, reach");
+  CLI::App* plot = app.add_subcommand(
+      "plot", "pictures (PNG and SVG): arm and screw axes, ellipsoids, reach, trajectories against the limits");
   plot->require_subcommand(1);
 
   for (const char* kind : {"robot", "ellipsoid"}) {
@@ -179,6 +187,14 @@ void register_plot_command(CLI::App& app) {
   compare->add_option("--helix", c->helix, "helix binary to run `reach` with (default: this one)");
   compare->add_option("--trace", c->traces, "CONTROLLER=FILE.csv: plot existing traces instead of running");
   compare->callback([c] { run_compare(*c); });
+
+  auto tp = std::make_shared<TrajPlotOptions>();
+  CLI::App* traj = plot->add_subcommand(
+      "traj", "a `helix traj --csv` motion: each joint's velocity, acceleration and jerk (backward differences, "
+              "as the arm computes them) against the model's limits");
+  add_render_options(*traj, tp->render);
+  traj->add_option("--csv", tp->csv, "CSV written by helix traj --csv")->required();
+  traj->callback([tp] { run_traj_plot(*tp); });
 }
 
 }  // namespace helix::cli

@@ -3,6 +3,7 @@
 // --sim-time runs: a script of requests on the simulated clock and the simulated arm, headless
 // and deterministic, with a per-tick CSV log.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "script/csv_log.hpp"
 #include "script/script.hpp"
 #ifdef HELIX_HAVE_DDS
+#include "dds/daemon_presence.hpp"
 #include "dds/dds_arm_backend.hpp"
 #include "dds/dds_controller_io.hpp"
 #include "dds/dds_participant.hpp"
@@ -26,6 +28,12 @@
 namespace {
 
 helix::runtime::StopFlag g_stop;
+#ifdef HELIX_HAVE_DDS
+// How long helixd looks for another daemon on its topics before it starts.
+constexpr std::chrono::milliseconds kRivalDiscovery{1000};
+// How long it waits for an external driver's first joint state.
+constexpr double kDriverWait = 10.0;
+#endif
 
 void on_signal(int) { g_stop.request(); }
 
@@ -84,12 +92,26 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
   settings.domain_id = config.dds.domain_id;
   helix::dds::validate(settings);
   helix::dds::DdsParticipant participant(settings, "helixd");
+  // One daemon per domain and prefix: two would both execute every request. Looked for before
+  // any writer of ours exists (discovery on loopback takes tens of ms); a daemon that appears
+  // later faults the loop (DdsControllerIo's watch, transport_fault).
+  if (helix::dds::other_daemons_within(participant, kRivalDiscovery, &g_stop) > 0) {
+    std::fprintf(stderr, "helixd: another helixd already publishes on DDS domain %d, topics %s/...: not starting\n",
+                 settings.domain_id, settings.topic_prefix.c_str());
+    return 1;
+  }
   helix::dds::DdsControllerIo io(participant);
   std::unique_ptr<ArmBackend> backend;
   if (config.backend == helix::config::BackendKind::kSimulated) {
     backend = make_simulated_arm(config);
   } else {
-    backend = std::make_unique<helix::dds::DdsArmBackend>(participant, config.joint_count());
+    auto driver = std::make_unique<helix::dds::DdsArmBackend>(participant, config.joint_count(),
+                                                              kDriverWait, &g_stop);
+    if (!driver->started()) {
+      std::fprintf(stderr, "helixd: stopped while waiting for the external driver\n");
+      return 0;
+    }
+    backend = std::move(driver);
   }
   SteadyClock clock(config.spin_margin_ns());
   LoopCounters counters;
