@@ -54,9 +54,57 @@ TEST(ModelCommand, ShowPrintsJointsLimitsScrewsHomeAndTools) {
   EXPECT_NE(r.out.find("wrist_3_link"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("camera_link"), std::string::npos) << r.out;
 
+  EXPECT_NE(r.out.find("arm family: ur-like (axes 2, 3, 4 parallel"), std::string::npos) << r.out;
+
   const HelixRun gen3 = helix("model show --model " + kUrdf + "gen3.urdf --tip bracelet_link");
   ASSERT_EQ(gen3.exit_code, 0) << gen3.err;
   EXPECT_NE(gen3.out.find("continuous none (continuous)"), std::string::npos) << gen3.out;
+
+  // The family comes from the screw axes, whatever file they come from.
+  const HelixRun panda = helix("model show --model " + kUrdf + "panda.urdf --base panda_link0 --tip panda_link8");
+  ASSERT_EQ(panda.exit_code, 0) << panda.err;
+  EXPECT_NE(panda.out.find("arm family: panda-like (spherical shoulder"), std::string::npos) << panda.out;
+  const HelixRun slider = helix("model show --model " + kUrdf + "slider_arm.urdf --base base --tip wrist");
+  ASSERT_EQ(slider.exit_code, 0) << slider.err;
+  EXPECT_NE(slider.out.find("arm family: generic (no closed form for 4 joints)"), std::string::npos) << slider.out;
+  const HelixRun fci = helix("model show --model " HELIX_SOURCE_DIR "/config/panda-fci.yaml");
+  ASSERT_EQ(fci.exit_code, 0) << fci.err;
+  EXPECT_NE(fci.out.find("15 rad/s^2"), std::string::npos) << fci.out;
+  EXPECT_NE(fci.out.find("7500 rad/s^3"), std::string::npos) << fci.out;
+}
+
+TEST(ModelCommand, TrajectoriesAndClosedFormIkOnAUrdfArm) {
+  // URDF gives no acceleration or jerk limits: helix traj says so instead of planning without.
+  const HelixRun bare = helix("traj --limits " + kUr5e);
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_NE(bare.err.find("no acceleration and jerk limits"), std::string::npos) << bare.err;
+
+  // The imported model with both added, as a user would: the generator plans on the UR5e.
+  const std::string yaml = scratch().file("ur5e-limits.yaml");
+  ASSERT_EQ(helix("model import " + kUrdf + "ur5e.urdf --base base_link --tip wrist_3_link --out " + yaml).exit_code,
+            0);
+  std::ofstream(yaml, std::ios::app) << "joint_defaults: {acceleration_limit_rad_s2: 3, jerk_limit_rad_s3: 300}\n";
+  const HelixRun limits = helix("traj --limits --model " + yaml);
+  ASSERT_EQ(limits.exit_code, 0) << limits.err;
+  EXPECT_NE(limits.out.find("a_max 3 3 3 3 3 3\n"), std::string::npos) << limits.out;
+  EXPECT_NE(limits.out.find("j_max 300 300 300 300 300 300\n"), std::string::npos) << limits.out;
+  const std::string csv = scratch().file("ur5e-motion.csv");
+  const HelixRun motion =
+      helix("traj --model " + yaml + " --from 0 -1 1 0 0 0 --to 0.3 -1.2 1.4 -0.2 0.1 0.5 --check --csv " + csv);
+  ASSERT_EQ(motion.exit_code, 0) << motion.err << motion.out;
+  EXPECT_NE(motion.out.find("check velocity 0 acceleration 0 jerk 0 start 0 end 0"), std::string::npos) << motion.out;
+  const std::string prefix = scratch().file("ur5e-traj");
+  const HelixRun plot = helix("plot traj --data-only --model " + yaml + " --csv " + csv + " --out " + prefix);
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  const std::string json = read(prefix + ".json");
+  EXPECT_NE(json.find("\"name\": \"wrist_3_joint\""), std::string::npos) << json.substr(0, 400);
+
+  // helix ik --method analytic on the URDF itself: the target is fk of a configuration.
+  const HelixRun fk = helix("kin fk --batch " + kUr5e, "0.3 -1.2 1.4 -0.2 0.1 0.5\n");
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  const HelixRun ik = helix("ik --batch --method analytic " + kUr5e, fk.out);
+  ASSERT_EQ(ik.exit_code, 0) << ik.err;
+  EXPECT_EQ(ik.out.rfind("ok converged", 0), 0u) << ik.out;
 }
 
 TEST(ModelCommand, KinematicsOnAUrdfAndOnItsImportAgree) {

@@ -172,12 +172,15 @@ int run_protocol(const ArmModel<kN>& model, size_t count, int kdl_nr_jl_iteratio
   }
   const IkAnalytic<kN> analytic(model);
   if (analytic.available()) {
-    rows.push_back(run("helix analytic (q7 search, nearest the seed)", model, targets, [&](size_t k) {
+    const bool q7_free = analytic.free_joint() >= 0;  // panda-like; a ur-like arm has no free joint
+    rows.push_back(run(q7_free ? "helix analytic (q7 search, nearest the seed)" : "helix analytic (nearest the seed)",
+                       model, targets, [&](size_t k) {
       const AnalyticSolution<kN> a = analytic.nearest(targets[k], q_mid);
       return a.found ? a.q : q_mid;
     }));
     AnalyticBranchSet<kN> set;
-    rows.push_back(run("helix analytic, one branch set (true q7)", model, targets, [&](size_t k) {
+    rows.push_back(run(q7_free ? "helix analytic, one branch set (true q7)" : "helix analytic, first branch inside the limits",
+                       model, targets, [&](size_t k) {
       analytic.solve(targets[k], true_q7[k], q_mid, set);
       for (const auto& b : set.branch) {
         if (b.status == BranchStatus::kOk) return b.q;
