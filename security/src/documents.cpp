@@ -7,10 +7,11 @@ namespace helix::security {
 
 namespace {
 
-// The topics helixd creates (runtime/dds/dds_controller_io.cpp). The external driver's
-// topics (<prefix>/driver/...) are not granted: a secure set-up runs the simulated backend or
-// a driver added to the documents by hand.
+// The topics helixd creates (runtime/dds/dds_controller_io.cpp) and those between helixd and
+// an external arm driver (runtime/dds/dds_arm_backend.hpp: kDriverStateLeaf, kDriverCommandLeaf).
 constexpr const char* kStatus = "controller_status";
+constexpr const char* kDriverState = "driver/joint_state";
+constexpr const char* kDriverCommand = "driver/joint_command";
 const std::vector<std::string> kStreams = {"joint_state", "joint_command", kStatus};
 constexpr const char* kRequest = "motion_request";
 constexpr const char* kReply = "motion_reply";
@@ -63,6 +64,8 @@ const char* to_string(Role role) {
       return "daemon";
     case Role::kOperator:
       return "operator";
+    case Role::kDriver:
+      return "driver";
     case Role::kObserver:
       break;
   }
@@ -78,6 +81,13 @@ TopicGrants grants_for(Role role) {
       // controller_status too: helixd watches for a second daemon on its prefix
       // (runtime/dds/daemon_presence.hpp) and faults when one appears.
       grants.subscribe = {kRequest, kStatus};
+      // The external backend: helixd commands the driver and reads its measured state.
+      grants.publish.push_back(kDriverCommand);
+      grants.subscribe.push_back(kDriverState);
+      break;
+    case Role::kDriver:
+      grants.publish = {kDriverState};
+      grants.subscribe = {kDriverCommand};
       break;
     case Role::kOperator:
       grants.publish = {kRequest};

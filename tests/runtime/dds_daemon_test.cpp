@@ -4,9 +4,6 @@
 // Each test runs its own helixd on its own DDS domain (160..169), so tests run in parallel.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "config/robot_model_loader.hpp"
 #include "dds/dds_client.hpp"
 #include "dds/dds_controller_io.hpp"
@@ -36,13 +34,15 @@
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/robot_description.hpp"
 
-extern char** environ;
-
 namespace helix::dds {
 namespace {
 
+using helix::testing::ChildProcess;
+using helix::testing::CommandResult;
 using helix::testing::dds_test_settings;
 using helix::testing::kDiscoveryTimeout;
+using helix::testing::read_text_file;
+using helix::testing::run_command;
 using runtime::MotionReply;
 using runtime::MotionRequest;
 using runtime::ReplyKind;
@@ -51,102 +51,6 @@ using Seconds = DdsClient::Seconds;
 const std::string kBin = HELIX_BIN_DIR;
 const std::string kSource = HELIX_SOURCE_DIR;
 constexpr double kDeg = M_PI / 180.0;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-// A child process (helixd, helix-sim-driver) stopped with SIGTERM when the test ends.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const std::string& log_file) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~Child() { stop(); }
-  bool running() {
-    if (pid_ <= 0) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      return false;
-    }
-    return true;
-  }
-  void kill_hard() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
-  void signal(int number) const {
-    if (pid_ > 0) kill(pid_, number);
-  }
-  // Exit status if it exits within `within`, else nullopt (still running).
-  std::optional<int> wait_exit(std::chrono::milliseconds within) {
-    const auto deadline = std::chrono::steady_clock::now() + within;
-    while (pid_ > 0) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        break;
-      }
-      if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return exit_code_;
-  }
-  // Exit status after SIGTERM, -1 if it had to be killed.
-  int stop() {
-    if (pid_ <= 0) return exit_code_;
-    kill(pid_, SIGTERM);
-    for (int i = 0; i < 500; ++i) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return exit_code_;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int exit_code_ = -1;
-};
-
-std::string read_file(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // helixd on the default settings, but on the test's domain and prefix (and backend).
 class Daemon {
@@ -159,7 +63,7 @@ class Daemon {
     std::filesystem::create_directories(dir);
     config_ = dir + "/helixd.yaml";
     log_ = dir + "/helixd.log";
-    std::string yaml = read_file(kSource + "/config/helixd.yaml");
+    std::string yaml = read_text_file(kSource + "/config/helixd.yaml");
     yaml = std::regex_replace(yaml, std::regex("robot_model: *panda.yaml"),
                               "robot_model: " + kSource + "/config/panda.yaml");
     yaml = std::regex_replace(yaml, std::regex("backend: *simulated"), "backend: " + backend);
@@ -171,7 +75,7 @@ class Daemon {
                               "domain_id: " + std::to_string(domain_id));
     yaml = std::regex_replace(yaml, std::regex("topic_prefix: *helix"), "topic_prefix: " + prefix);
     std::ofstream(config_) << yaml;
-    process_ = std::make_unique<Child>(std::vector<std::string>{kBin + "/helixd", "--config", config_},
+    process_ = std::make_unique<ChildProcess>(std::vector<std::string>{kBin + "/helixd", "--config", config_},
                                        log_);
   }
   const DdsSettings& settings() const { return settings_; }
@@ -181,14 +85,14 @@ class Daemon {
   }
   bool running() { return process_->running(); }
   int stop() { return process_->stop(); }
-  Child& process() { return *process_; }
-  std::string log() const { return read_file(log_); }
+  ChildProcess& process() { return *process_; }
+  std::string log() const { return read_text_file(log_); }
 
  private:
   DdsSettings settings_;
   std::string config_;
   std::string log_;
-  std::unique_ptr<Child> process_;
+  std::unique_ptr<ChildProcess> process_;
 };
 
 std::string numbers(const double* values, int count) {
@@ -200,15 +104,15 @@ std::string numbers(const double* values, int count) {
 
 TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   Daemon daemon(160, "t160");
-  CommandResult r = run(daemon.ctl("status"));
+  CommandResult r = run_command(daemon.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
   EXPECT_NE(r.output.find("state idle"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("log rows dropped 0\n"), std::string::npos) << r.output;  // no --log
 
-  r = run(daemon.ctl("move-joints --deg 10 -10 5 -100 0 95 10"));
+  r = run_command(daemon.ctl("move-joints --deg 10 -10 5 -100 0 95 10"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
-  r = run(daemon.ctl("state"));
+  r = run_command(daemon.ctl("state"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("q 0.17"), std::string::npos) << r.output;  // 10 deg
 
@@ -219,13 +123,13 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   q << 0, 0, 0, -90 * kDeg, 0, 90 * kDeg, 0;
   const Eigen::Matrix4d T = fk(model, q);
   Eigen::Matrix<double, 4, 4, Eigen::RowMajor> T_row = T;
-  r = run(daemon.ctl("move-pose --method dls " + numbers(T_row.data(), 16)));
+  r = run_command(daemon.ctl("move-pose --method dls " + numbers(T_row.data(), 16)));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
 
   // move_point: 3 cm down and forward from the start, above a floor the start is above.
   const Eigen::Vector3d p = T.block<3, 1>(0, 3) + Eigen::Vector3d(0.03, 0.0, -0.03);
-  r = run(daemon.ctl("move-point " + numbers(p.data(), 3) + " --wall 0 0 1 0 0 0.05"));
+  r = run_command(daemon.ctl("move-point " + numbers(p.data(), 3) + " --wall 0 0 1 0 0 0.05"));
   if (r.output.find("not available in this build") == std::string::npos) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
@@ -235,19 +139,19 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   }
 
   for (const std::string kind : {"stop", "hold"}) {
-    r = run(daemon.ctl(kind));
+    r = run_command(daemon.ctl(kind));
     EXPECT_EQ(r.exit_code, 0) << kind << ": " << r.output;
     EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
   }
-  r = run(daemon.ctl("recover"));
+  r = run_command(daemon.ctl("recover"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("nothing to recover"), std::string::npos) << r.output;
   // Every move above planned inside the limits by itself: the enforcer, which counts every
   // command it changes, never had to cut one. Read from the wire, as an operator would.
-  r = run(daemon.ctl("status"));
+  r = run_command(daemon.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("enforcer cuts 0\n"), std::string::npos) << r.output;
-  r = run(daemon.ctl("--no-wait move-joints --deg 0 0 0 -90 0 90 0"));
+  r = run_command(daemon.ctl("--no-wait move-joints --deg 0 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("accepted"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("completed"), std::string::npos) << r.output;
@@ -257,7 +161,7 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
 
 TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
   Daemon daemon(161, "t161");
-  ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
+  ASSERT_EQ(run_command(daemon.ctl("status")).exit_code, 0) << daemon.log();
   struct Case {
     std::string arguments;
     std::string reason;
@@ -270,13 +174,13 @@ TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
       {"move-point 0.3 0 0.5 --wall 0 0 -1 0 0 0", "start violates wall 0"},
   };
   for (const Case& c : cases) {
-    const CommandResult r = run(daemon.ctl(c.arguments));
+    const CommandResult r = run_command(daemon.ctl(c.arguments));
     EXPECT_EQ(r.exit_code, 1) << c.arguments << ": " << r.output;
     EXPECT_NE(r.output.find("rejected"), std::string::npos) << c.arguments << ": " << r.output;
     EXPECT_NE(r.output.find(c.reason), std::string::npos) << c.arguments << ": " << r.output;
   }
   // An unknown IK method never leaves helixctl; on the wire the bridge rejects it.
-  CommandResult r = run(daemon.ctl("move-pose --method magic --xyz 0.4 0 0.4"));
+  CommandResult r = run_command(daemon.ctl("move-pose --method magic --xyz 0.4 0 0.4"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("magic"), std::string::npos) << r.output;
   DdsParticipant participant(daemon.settings(), "test-client");
@@ -298,7 +202,7 @@ TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
   EXPECT_EQ(reply.kind, ReplyKind::kRejected);
   EXPECT_NE(reason_text(reply.reason).find("unknown IK method 42"), std::string::npos);
 
-  r = run(kBin + "/helixctl --domain 169 --prefix nobody --timeout 1 status");
+  r = run_command(kBin + "/helixctl --domain 169 --prefix nobody --timeout 1 status");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("no helixd answered on domain 169 prefix nobody within 1 s"),
             std::string::npos)
@@ -391,7 +295,7 @@ double percentile(std::vector<double> values, double p) {
 // for experiments (2 x 20000 can fill the daemon's request reader: refused_requests > 0).
 TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   Daemon daemon(163, "t163");
-  ASSERT_EQ(run(daemon.ctl("status")).exit_code, 0) << daemon.log();
+  ASSERT_EQ(run_command(daemon.ctl("status")).exit_code, 0) << daemon.log();
   DdsParticipant observer_side(daemon.settings(), "test-observer");
   DdsClient observer(observer_side);
   runtime::ControllerStatus before;
@@ -558,17 +462,17 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
   EXPECT_TRUE(daemon.running());
   // Printed, not asserted (timing): how long a new helixctl takes right after the flood.
   auto ctl_start = std::chrono::steady_clock::now();
-  CommandResult r = run(daemon.ctl("status"));
+  CommandResult r = run_command(daemon.ctl("status"));
   std::printf("helixctl status after the flood: %.2f s\n",
               Seconds(std::chrono::steady_clock::now() - ctl_start).count());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ctl_start = std::chrono::steady_clock::now();
-  r = run(daemon.ctl("hold"));
+  r = run_command(daemon.ctl("hold"));
   std::printf("helixctl hold after the flood: %.2f s\n",
               Seconds(std::chrono::steady_clock::now() - ctl_start).count());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ctl_start = std::chrono::steady_clock::now();
-  r = run(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
+  r = run_command(daemon.ctl("move-joints --deg 5 0 0 -90 0 90 0"));
   std::printf("helixctl move-joints after the flood: %.2f s\n",
               Seconds(std::chrono::steady_clock::now() - ctl_start).count());
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -578,14 +482,14 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
 // backend: external: helixd drives helix-sim-driver over <prefix>/driver/... topics.
 TEST(HelixdOverDds, ExternalDriverBackendFollowsTheCommands) {
   const DdsSettings settings = dds_test_settings(164, "t164");
-  Child driver({kBin + "/helix-sim-driver", "--domain", "164", "--prefix", "t164"},
+  ChildProcess driver({kBin + "/helix-sim-driver", "--domain", "164", "--prefix", "t164"},
                ::testing::TempDir() + "sim_driver_164.log");
   Daemon daemon(164, "t164", "external");
-  CommandResult r = run(daemon.ctl("status"));
+  CommandResult r = run_command(daemon.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
-  r = run(daemon.ctl("move-joints --deg 10 0 0 -90 0 90 0"));
+  r = run_command(daemon.ctl("move-joints --deg 10 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output << daemon.log();
-  r = run(daemon.ctl("state"));
+  r = run_command(daemon.ctl("state"));
   EXPECT_NE(r.output.find("q 0.17"), std::string::npos) << r.output;
   EXPECT_TRUE(driver.running());
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
@@ -611,17 +515,17 @@ double max_distance_of_joint(DdsClient& client, int joint, double q_rad, double 
 // start again from the new pose, and nothing may move until recover.
 TEST(HelixdOverDds, ADriverRestartedAtAnotherPoseIsNeverPulledBackToTheOldCommand) {
   const DdsSettings settings = dds_test_settings(140, "t140");
-  auto driver = std::make_unique<Child>(
+  auto driver = std::make_unique<ChildProcess>(
       std::vector<std::string>{kBin + "/helix-sim-driver", "--domain", "140", "--prefix", "t140"},
       ::testing::TempDir() + "sim_driver_140a.log");
   Daemon daemon(140, "t140", "external");
-  CommandResult r = run(daemon.ctl("move-joints --deg 10 0 0 -90 0 90 0"));
+  CommandResult r = run_command(daemon.ctl("move-joints --deg 10 0 0 -90 0 90 0"));
   ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
   driver->kill_hard();
   // The daemon notices within its stale timeout (50 ms).
   bool faulted = false;
   for (int i = 0; i < 100 && !faulted; ++i) {
-    r = run(daemon.ctl("status"));
+    r = run_command(daemon.ctl("status"));
     faulted = r.output.find("state fault") != std::string::npos;
     if (!faulted) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -629,12 +533,12 @@ TEST(HelixdOverDds, ADriverRestartedAtAnotherPoseIsNeverPulledBackToTheOldComman
   EXPECT_NE(r.output.find("no joint state from the arm"), std::string::npos) << r.output;
 
   // Recover is refused while the arm sends nothing.
-  r = run(daemon.ctl("recover"));
+  r = run_command(daemon.ctl("recover"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("recover once it answers"), std::string::npos) << r.output;
 
   const double q1_new = 110.0 * kDeg;  // 100 deg from the old command
-  driver = std::make_unique<Child>(
+  driver = std::make_unique<ChildProcess>(
       std::vector<std::string>{kBin + "/helix-sim-driver", "--domain", "140", "--prefix", "t140",
                                "--q0-deg", "110", "0", "0", "-90", "0", "90", "0"},
       ::testing::TempDir() + "sim_driver_140b.log");
@@ -654,14 +558,14 @@ TEST(HelixdOverDds, ADriverRestartedAtAnotherPoseIsNeverPulledBackToTheOldComman
   const double drift = max_distance_of_joint(watcher, 0, q1_new, 2.0);
   ASSERT_GE(drift, 0.0) << "no joint_state from helixd";
   EXPECT_LT(drift, 1e-6) << "joint 1 moved " << drift << " rad in fault";
-  r = run(daemon.ctl("status"));
+  r = run_command(daemon.ctl("status"));
   EXPECT_NE(r.output.find("state fault"), std::string::npos) << r.output;
 
-  r = run(daemon.ctl("recover"));
+  r = run_command(daemon.ctl("recover"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const double after_recover = max_distance_of_joint(watcher, 0, q1_new, 1.0);
   EXPECT_LT(after_recover, 1e-6) << "joint 1 moved " << after_recover << " rad after recover";
-  r = run(daemon.ctl("move-joints --deg 100 0 0 -90 0 90 0"));
+  r = run_command(daemon.ctl("move-joints --deg 100 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output << daemon.log();
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
   EXPECT_EQ(driver->stop(), 0);
@@ -672,7 +576,7 @@ TEST(HelixdOverDds, ADriverRestartedAtAnotherPoseIsNeverPulledBackToTheOldComman
 // send a motion to two daemons.
 TEST(HelixdOverDds, ASecondDaemonOnTheSameTopicsIsRefusedOrFaults) {
   Daemon first(141, "t141");
-  CommandResult r = run(first.ctl("status"));
+  CommandResult r = run_command(first.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output << first.log();
   Daemon second(141, "t141", "simulated", "_second");
   const std::optional<int> code = second.process().wait_exit(std::chrono::seconds(20));
@@ -681,7 +585,7 @@ TEST(HelixdOverDds, ASecondDaemonOnTheSameTopicsIsRefusedOrFaults) {
   EXPECT_NE(second.log().find("another helixd already publishes on DDS domain 141, topics t141/..."),
             std::string::npos)
       << second.log();
-  r = run(first.ctl("status"));
+  r = run_command(first.ctl("status"));
   EXPECT_NE(r.output.find("state idle"), std::string::npos) << r.output;
 
   // A rival that appears after the start.
@@ -689,7 +593,7 @@ TEST(HelixdOverDds, ASecondDaemonOnTheSameTopicsIsRefusedOrFaults) {
   DdsControllerIo rival(rival_side);
   bool faulted = false;
   for (int i = 0; i < 100 && !faulted; ++i) {
-    r = run(first.ctl("status"));
+    r = run_command(first.ctl("status"));
     faulted = r.output.find("another helixd publishes on domain 141") != std::string::npos;
     if (!faulted) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -699,7 +603,7 @@ TEST(HelixdOverDds, ASecondDaemonOnTheSameTopicsIsRefusedOrFaults) {
   // a few tries.
   bool refused = false;
   for (int i = 0; i < 10 && !refused; ++i) {
-    r = run(kBin + "/helixctl --domain 141 --prefix t141 --timeout 3 move-joints --deg 5 0 0 -90 0 90 0");
+    r = run_command(kBin + "/helixctl --domain 141 --prefix t141 --timeout 3 move-joints --deg 5 0 0 -90 0 90 0");
     refused = r.output.find("2 daemons answer on domain 141 prefix t141") != std::string::npos;
     EXPECT_NE(r.exit_code, 0) << r.output;
   }
@@ -725,7 +629,7 @@ TEST(HelixctlArguments, BadInputIsExitTwoWithoutADaemon) {
   };
   for (const auto& [arguments, message] : cases) {
     const auto start = std::chrono::steady_clock::now();
-    const CommandResult r = run(ctl + arguments);
+    const CommandResult r = run_command(ctl + arguments);
     EXPECT_EQ(r.exit_code, 2) << arguments << ": " << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << arguments << ": " << r.output;
     EXPECT_LT(Seconds(std::chrono::steady_clock::now() - start).count(), 10.0) << arguments;
@@ -736,7 +640,7 @@ TEST(HelixctlArguments, BadInputIsExitTwoWithoutADaemon) {
 // its external driver.
 TEST(HelixctlArguments, SignalsEndEveryWaitPromptly) {
   for (const int number : {SIGINT, SIGTERM}) {
-    Child ctl({kBin + "/helixctl", "--domain", "142", "--prefix", "nobody", "--timeout", "30", "status"},
+    ChildProcess ctl({kBin + "/helixctl", "--domain", "142", "--prefix", "nobody", "--timeout", "30", "status"},
               ::testing::TempDir() + "helixctl_signal.log");
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // inside its wait
     ASSERT_TRUE(ctl.running());

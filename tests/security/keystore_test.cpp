@@ -42,7 +42,8 @@ KeystoreOptions options(const std::string& prefix = "helix") {
 class Keystore : public ::testing::Test {
  protected:
   void SetUp() override {
-    profiles_ = init_keystore(dir_, {{"op", Role::kOperator}, {"obs", Role::kObserver}}, options("arm1"));
+    profiles_ = init_keystore(dir_, {{"op", Role::kOperator}, {"obs", Role::kObserver}, {"drv", Role::kDriver}},
+                              options("arm1"));
   }
   std::string path(const std::string& relative) const { return dir_ + "/" + relative; }
   std::string openssl(const std::string& arguments) const { return "openssl " + arguments; }
@@ -202,8 +203,10 @@ TEST_F(Keystore, EachRoleIsGrantedItsTopicsAndNothingElse) {
   const Grant daemon = read_grant(path("helixd/permissions.xml"));
   EXPECT_EQ(daemon.subject, "CN=helixd,OU=daemon,O=helix");
   EXPECT_EQ(daemon.publish, (std::set<std::string>{"arm1/joint_state", "arm1/joint_command",
-                                                    "arm1/controller_status", "arm1/motion_reply"}));
-  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request", "arm1/controller_status"}));
+                                                    "arm1/controller_status", "arm1/motion_reply",
+                                                    "arm1/driver/joint_command"}));
+  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request", "arm1/controller_status",
+                                                      "arm1/driver/joint_state"}));
   const Grant op = read_grant(path("op/permissions.xml"));
   EXPECT_EQ(op.subject, "CN=op,OU=operator,O=helix");
   EXPECT_EQ(op.publish, (std::set<std::string>{"arm1/motion_request"}));
@@ -213,11 +216,15 @@ TEST_F(Keystore, EachRoleIsGrantedItsTopicsAndNothingElse) {
   EXPECT_EQ(obs.subject, "CN=obs,OU=observer,O=helix");
   EXPECT_TRUE(obs.publish.empty());
   EXPECT_EQ(obs.subscribe, (std::set<std::string>{"arm1/joint_state", "arm1/joint_command", "arm1/controller_status"}));
-  for (const Grant& g : {daemon, op, obs}) EXPECT_EQ(g.default_rule, "DENY") << g.subject;
+  const Grant drv = read_grant(path("drv/permissions.xml"));
+  EXPECT_EQ(drv.subject, "CN=drv,OU=driver,O=helix");
+  EXPECT_EQ(drv.publish, (std::set<std::string>{"arm1/driver/joint_state"}));
+  EXPECT_EQ(drv.subscribe, (std::set<std::string>{"arm1/driver/joint_command"}));
+  for (const Grant& g : {daemon, op, obs, drv}) EXPECT_EQ(g.default_rule, "DENY") << g.subject;
 }
 
 TEST_F(Keystore, ProfilesAreTheLoopbackTransportPlusSecurityWithAbsoluteFileUris) {
-  ASSERT_EQ(profiles_.size(), 3u);
+  ASSERT_EQ(profiles_.size(), 4u);
   EXPECT_EQ(profiles_[0], fs::absolute(path("helixd/profile.xml")).lexically_normal().string());
   for (const std::string& profile : profiles_) {
     tinyxml2::XMLDocument doc;

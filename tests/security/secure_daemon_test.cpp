@@ -2,7 +2,7 @@
 // profile, helixctl on an operator's or an observer's; a plain participant, a foreign identity
 // and clients that skip helix's own checks (Fast DDS participants made directly in this
 // process: what a hostile client would run) try their luck. "The arm did not move" is read
-// back as the operator would, with helixctl state. Each test has its own DDS domain (170..178)
+// back as the operator would, with helixctl state. Each test has its own DDS domain (170..179)
 // and keystore, so the tests run in parallel with the rest of the suite; 178 has no helixd.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -85,7 +85,8 @@ std::string text(const std::vector<double>& q) {
   return out.str();
 }
 
-// A keystore (helixd, operator "op", observer "obs") for the test's prefix, and helixd on it.
+// A keystore (helixd, operator "op", observer "obs", driver "drv") for the test's prefix,
+// and helixd on it.
 class SecureArm {
  public:
   explicit SecureArm(int domain)
@@ -93,7 +94,7 @@ class SecureArm {
     KeystoreOptions options;
     options.topic_prefix = prefix_;
     options.base_profile = kLoopbackProfile;
-    init_keystore(keystore(), {{"op", Role::kOperator}, {"obs", Role::kObserver}}, options);
+    init_keystore(keystore(), {{"op", Role::kOperator}, {"obs", Role::kObserver}, {"drv", Role::kDriver}}, options);
   }
 
   std::string keystore() const { return scratch_.file("ks"); }
@@ -104,9 +105,12 @@ class SecureArm {
   const std::string& prefix() const { return prefix_; }
 
   // helixd on config/helixd.yaml, on this domain and prefix, with `profile_file` (the
-  // keystore's helixd profile unless told; "" for plain DDS).
-  ChildProcess& start_daemon(const std::string& profile_file) {
+  // keystore's helixd profile unless told; "" for plain DDS) and `backend`.
+  ChildProcess& start_daemon(const std::string& profile_file, const std::string& backend = "simulated") {
     std::string yaml = read_text_file(kSource + "/config/helixd.yaml");
+    yaml = std::regex_replace(yaml, std::regex("backend: *simulated"), "backend: " + backend);
+    // A driver descheduled for 50 ms on a loaded machine is not a lost arm here.
+    yaml = std::regex_replace(yaml, std::regex("stale_state_timeout_s: *0\\.05"), "stale_state_timeout_s: 0.5");
     yaml = std::regex_replace(yaml, std::regex("robot_model: *panda.yaml"), "robot_model: " + kSource + "/config/panda.yaml");
     yaml = std::regex_replace(yaml, std::regex("domain_id: *0"), "domain_id: " + std::to_string(domain_));
     std::string dds = "topic_prefix: " + prefix_;
@@ -119,6 +123,15 @@ class SecureArm {
     return *daemons_.back();
   }
   ChildProcess& start_daemon() { return start_daemon(profile("helixd")); }
+
+  // helix-sim-driver as the keystore's participant `name`, on this domain and prefix.
+  ChildProcess& start_driver(const std::string& name) {
+    daemons_.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{kBin + "/helix-sim-driver", "--profile", profile(name), "--profile-name",
+                                 "helix_secure", "--domain", std::to_string(domain_), "--prefix", prefix_},
+        scratch_.file("driver-" + name + ".log")));
+    return *daemons_.back();
+  }
 
   // helixctl as `name` of the keystore (or with `profile_file`), on this domain and prefix.
   std::string ctl_with(const std::string& profile_file, const std::string& arguments, double timeout_s = 20) const {
@@ -281,6 +294,21 @@ TEST(SecureHelixd, TheOperatorMovesTheArmTheObserverOnlyWatches) {
   EXPECT_TRUE(near(arm.joints(), kTarget)) << text(arm.joints());
   EXPECT_TRUE(daemon.running());
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
+// backend: external under DDS Security: helixd commands a driver that holds the driver identity.
+TEST(SecureHelixd, TheDriverIdentityCarriesTheExternalBackend) {
+  SecureArm arm(179);
+  ChildProcess& driver = arm.start_driver("drv");
+  ChildProcess& daemon = arm.start_daemon(arm.profile("helixd"), "external");
+  ASSERT_TRUE(wait_for_daemon(arm, daemon)) << daemon.log() << driver.log();
+  const CommandResult r = run_command(arm.ctl("op", kTargetArguments));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log() << driver.log();
+  EXPECT_NE(r.output.find("completed"), std::string::npos) << r.output;
+  EXPECT_TRUE(near(arm.joints(), kTarget)) << text(arm.joints());
+  EXPECT_TRUE(driver.running()) << driver.log();
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+  EXPECT_EQ(driver.stop(), 0) << driver.log();
 }
 
 TEST(SecureHelixd, APlainParticipantSeesNothingAndGetsNoAnswer) {
@@ -502,6 +530,14 @@ TEST(SecureHelixd, AnExpiredCertificateIsRefused) {
 // socket on lo (what tcpdump -i lo sees; needs CAP_NET_RAW, which CI has as root).
 class LoopbackCapture {
  public:
+  // Whether this process may open a packet socket at all (root or CAP_NET_RAW); without it
+  // the capture test is skipped with that reason rather than failed.
+  static bool permitted() {
+    const int fd = ::socket(AF_PACKET, SOCK_DGRAM, htons(ETH_P_IP));
+    if (fd < 0) return errno != EPERM && errno != EACCES;
+    ::close(fd);
+    return true;
+  }
   LoopbackCapture(uint16_t first_port, uint16_t last_port) : first_(first_port), last_(last_port) {
     fd_ = ::socket(AF_PACKET, SOCK_DGRAM, htons(ETH_P_IP));
     if (fd_ < 0) {
@@ -616,6 +652,9 @@ std::vector<std::string> capture_marked_request(SecureArm& arm, const std::strin
 }
 
 TEST(SecureHelixd, TheOperatorsRequestIsNotInPlaintextOnTheLoopback) {
+  if (!LoopbackCapture::permitted()) {
+    GTEST_SKIP() << "reading the loopback's datagrams needs root or CAP_NET_RAW (run as root to include this check)";
+  }
   SecureArm arm(176);
   const std::vector<std::string> secure = capture_marked_request(arm, arm.profile("helixd"), arm.profile("op"));
   // The same request on plain DDS, another domain: the capture does see the marked doubles.

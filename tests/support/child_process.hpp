@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -78,9 +79,28 @@ class ChildProcess {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (running()) {
       if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     return true;
+  }
+
+  // Its exit status if it ends within `timeout`, nullopt while it still runs.
+  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
+    if (!wait_for_exit(timeout)) return std::nullopt;
+    return exit_code_;
+  }
+
+  void signal(int number) const {
+    if (pid_ > 0) kill(pid_, number);
+  }
+
+  // SIGKILL, as a crash would end it.
+  void kill_hard() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    exit_code_ = -1;
   }
 
   // Exit status after SIGTERM (or of its own end), -1 if it had to be killed.

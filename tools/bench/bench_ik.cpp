@@ -71,6 +71,19 @@ double thread_cpu_us() {
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
+// What reading thread_cpu_us() twice costs with nothing between (the median of many empty
+// intervals): on a VM it is a system call of about a microsecond, as much as a closed-form
+// solve, so it is subtracted from every timed call (each solver alike) and printed.
+double timer_overhead_us() {
+  std::vector<double> empty(2001);
+  for (double& v : empty) {
+    const double start = thread_cpu_us();
+    v = thread_cpu_us() - start;
+  }
+  std::nth_element(empty.begin(), empty.begin() + 1000, empty.end());
+  return empty[1000];
+}
+
 bool success(const ArmModel<kN>& model, const Mat4& T_sd, const JointVector<kN>& q) {
   if (!q.allFinite() || !within_limits(model, q)) return false;
   double position_error = 0.0;
@@ -99,14 +112,15 @@ std::vector<double> to_std(const JointVector<kN>& q) { return {q.data(), q.data(
 
 // solve(k) answers target k; every solver sees the same targets in the same order.
 template <typename Solve>
-Row run(const std::string& name, const ArmModel<kN>& model, const std::vector<Mat4>& targets, Solve&& solve) {
+Row run(const std::string& name, const ArmModel<kN>& model, const std::vector<Mat4>& targets, double overhead_us,
+        Solve&& solve) {
   Row row;
   row.name = name;
   row.times_us.reserve(targets.size());
   for (size_t k = 0; k < targets.size(); ++k) {
     const double start = thread_cpu_us();
     const JointVector<kN> q = solve(k);
-    const double us = thread_cpu_us() - start;
+    const double us = std::max(0.0, thread_cpu_us() - start - overhead_us);
     row.times_us.push_back(us);
     if (us <= kBudgetUs && success(model, targets[k], q)) ++row.successes;
   }
@@ -167,6 +181,7 @@ int main(int argc, char** argv) {
   }
   const JointVector<kN> q_mid = 0.5 * (model.q_min_rad + model.q_max_rad);
 
+  const double overhead_us = timer_overhead_us();
   std::vector<Row> rows;
   {
     IkBestOptions options;
@@ -174,20 +189,20 @@ int main(int argc, char** argv) {
     options.budget_in_thread_cpu_time = true;
     IkBest<kN> solver(model, options);
     rows.push_back(
-        run("helix best", model, targets, [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
+        run("helix best", model, targets, overhead_us, [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
     options.use_analytic = false;
     IkBest<kN> iterative(model, options);
-    rows.push_back(run("helix best, iterative only", model, targets,
+    rows.push_back(run("helix best, iterative only", model, targets, overhead_us,
                        [&](size_t k) { return iterative.solve(targets[k], q_mid).q; }));
   }
   const IkAnalytic<kN> analytic(model);
   if (analytic.available()) {
-    rows.push_back(run("helix analytic (q7 search, nearest the seed)", model, targets, [&](size_t k) {
+    rows.push_back(run("helix analytic (q7 search, nearest the seed)", model, targets, overhead_us, [&](size_t k) {
       const AnalyticSolution<kN> a = analytic.nearest(targets[k], q_mid);
       return a.found ? a.q : q_mid;
     }));
     AnalyticBranchSet<kN> set;
-    rows.push_back(run("helix analytic, one branch set (true q7)", model, targets, [&](size_t k) {
+    rows.push_back(run("helix analytic, one branch set (true q7)", model, targets, overhead_us, [&](size_t k) {
       analytic.solve(targets[k], true_q7[k], q_mid, set);
       for (const auto& b : set.branch) {
         if (b.status == BranchStatus::kOk) return b.q;
@@ -200,12 +215,12 @@ int main(int argc, char** argv) {
   as_they_are.max_iterations = 100;
   {
     IkNewton<kN> solver(model, as_they_are);
-    rows.push_back(run("helix newton (seed 1.6)", model, targets,
+    rows.push_back(run("helix newton (seed 1.6)", model, targets, overhead_us,
                        [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
   {
     IkDls<kN> solver(model, as_they_are);
-    rows.push_back(run("helix dls (seed 1.17)", model, targets,
+    rows.push_back(run("helix dls (seed 1.17)", model, targets, overhead_us,
                        [&](size_t k) { return solver.solve(targets[k], q_mid).q; }));
   }
 
@@ -226,19 +241,20 @@ int main(int argc, char** argv) {
   std::vector<bench::RowMajorPose> kdl_targets;
   kdl_targets.reserve(count);
   for (const Mat4& T : targets) kdl_targets.push_back(to_row_major(T));
-  rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, [&](size_t k) {
+  rows.push_back(run("KDL ChainIkSolverPos_NR_JL", model, targets, overhead_us, [&](size_t k) {
     JointVector<kN> q;
     kdl.solve_nr_jl(kdl_targets[k], std::span<double>(q.data(), kN));
     return q;
   }));
-  rows.push_back(run("KDL ChainIkSolverPos_LMA", model, targets, [&](size_t k) {
+  rows.push_back(run("KDL ChainIkSolverPos_LMA", model, targets, overhead_us, [&](size_t k) {
     JointVector<kN> q;
     kdl.solve_lma(kdl_targets[k], std::span<double>(q.data(), kN));
     return q;
   }));
 
-  std::printf("TRAC-IK protocol, %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, LMA maxiter %d\n\n",
+  std::printf("TRAC-IK protocol, %zu targets, tool %s, budget %.0f us, KDL NR_JL maxiter %d, LMA maxiter %d\n",
               count, tool.c_str(), kBudgetUs, kdl_nr_jl_iterations, kdl_lma_iterations);
+  std::printf("thread CPU clock: %.2f us a reading pair, subtracted from every call\n\n", overhead_us);
   print(rows, count);
   auto row_named = [&](const std::string& name) -> const Row* {
     for (const Row& r : rows) {

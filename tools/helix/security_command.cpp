@@ -22,6 +22,7 @@ struct SecurityOptions {
   std::string dir;
   std::vector<std::string> operators;
   std::vector<std::string> observers;
+  std::vector<std::string> drivers;
   KeystoreOptions keystore;
   std::string profile;
   std::string profile_name = kSecureProfileName;
@@ -40,6 +41,7 @@ std::vector<ParticipantSpec> clients_of(const SecurityOptions& o) {
   std::vector<ParticipantSpec> clients;
   for (const std::string& name : o.operators) clients.push_back({name, Role::kOperator});
   for (const std::string& name : o.observers) clients.push_back({name, Role::kObserver});
+  for (const std::string& name : o.drivers) clients.push_back({name, Role::kDriver});
   return clients;
 }
 
@@ -68,7 +70,7 @@ void run_init(const SecurityOptions& o) {
 
 void run_add(const SecurityOptions& o) {
   const std::vector<ParticipantSpec> clients = clients_of(o);
-  if (clients.size() != 1) throw InputError("", 0, "--operator/--observer", "give exactly one participant to add");
+  if (clients.size() != 1) throw InputError("", 0, "--operator/--observer/--driver", "give exactly one participant to add");
   print_participant(add_participant(o.dir, clients.front(), o.keystore.days));
 }
 
@@ -96,6 +98,7 @@ void register_security_command(CLI::App& app) {
   init->add_option("--dir", o.dir, "keystore folder (must not exist, or be empty)")->required();
   init->add_option("--operator", o.operators, "client that may command helixd (one or more)")->required();
   init->add_option("--observer", o.observers, "client that may only watch");
+  init->add_option("--driver", o.drivers, "external arm driver (backend: external)");
   init->add_option("--prefix", o.keystore.topic_prefix, "helixd's topic prefix")->capture_default_str();
   init->add_option("--days", o.keystore.days, "validity of identities and permissions")
       ->check(CLI::PositiveNumber)
@@ -111,6 +114,7 @@ void register_security_command(CLI::App& app) {
   add->add_option("--dir", o.dir, "keystore folder")->required();
   add->add_option("--operator", o.operators, "client that may command helixd")->expected(1);
   add->add_option("--observer", o.observers, "client that may only watch")->expected(1);
+  add->add_option("--driver", o.drivers, "external arm driver (backend: external)")->expected(1);
   add->add_option("--days", o.keystore.days, "validity of the identity and permissions")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

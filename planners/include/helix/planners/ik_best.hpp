@@ -39,10 +39,14 @@
 namespace helix {
 
 // best's closed-form start: at the seed's q7 if some branch is inside the limits there (the one
-// nearest the seed), else the nearest q7 on the grid where one is.
+// nearest the seed), else the nearest q7 on the grid where one is. Without the fine samples
+// around the seed's q7 (seed_neighbourhood): best needs a branch inside the limits, not the
+// nearest one, and on the TRAC-IK protocol they cost 5.6 of 10.9 branch sets a target on the
+// mean (about 0.3 us each) and found the same 10,000 of 10,000.
 inline AnalyticSearchOptions fast_analytic_search() {
   AnalyticSearchOptions o;
   o.stop_at_first = true;
+  o.seed_neighbourhood = 0;
   return o;
 }
 
@@ -178,9 +182,13 @@ class IkBest {
   }
 
   // init + step until a verdict or until the time budget is spent (kMaxIterations then).
+  // The budget's clock starts after init(), which is bounded (one FK, or the closed-form start's
+  // branch sets: a few microseconds, a few hundred at most): a closed-form start that converges
+  // then costs no clock read at all (a thread-CPU-time read is a system call of about 1 us on a
+  // VM, a fifth of such a solve).
   IkResult<N> solve(const Mat4& T_sd, const JointVector<N>& q_seed) {
+    if (init(T_sd, q_seed) != IkStatus::kRunning) return result_;
     const std::int64_t deadline_ns = now_ns() + static_cast<std::int64_t>(options_.time_budget_us * 1e3);
-    init(T_sd, q_seed);
     while (step() == IkStatus::kRunning) {
       // The clock is read every few iterations only: an iteration costs microseconds.
       if ((result_.iterations & 7) == 0 && now_ns() >= deadline_ns) {

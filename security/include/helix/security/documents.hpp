@@ -13,11 +13,14 @@ namespace helix::security {
 // What a participant may do on helixd's topics.
 enum class Role {
   kDaemon,    // helixd: publishes state, command, status and replies; subscribes to requests
-              // and to the status (a second daemon on the prefix)
+              // and to the status (a second daemon on the prefix); commands an external
+              // driver and reads its state
   kOperator,  // publishes motion requests; subscribes to everything helixd publishes
   kObserver,  // subscribes to the state, command and status streams only
+  kDriver,    // an external arm driver (helix-sim-driver or a real arm's): publishes
+              // <prefix>/driver/joint_state, subscribes <prefix>/driver/joint_command
 };
-const char* to_string(Role role);  // "daemon", "operator", "observer"
+const char* to_string(Role role);  // "daemon", "operator", "observer", "driver"
 
 // Topic leaves under the prefix ("joint_state" for "<prefix>/joint_state").
 struct TopicGrants {
