@@ -73,6 +73,9 @@ add_subdirectory(security)
 add_subdirectory(runtime)
 add_subdirectory(tools)
 
+# cmake --install, find_package(helix CONFIG), cpack -G DEB.
+include(cmake/helix_install.cmake)
+
 if(HELIX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

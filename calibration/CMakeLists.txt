@@ -10,5 +10,6 @@ add_library(helix_calibration STATIC
   src/hand_eye.cpp
   src/point_file.cpp)
 add_library(helix::calibration ALIAS helix_calibration)
-target_include_directories(helix_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(helix_calibration PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(helix_calibration PUBLIC helix::kinematics)

@@ -4,7 +4,8 @@ add_library(helix_config STATIC
   config/robot_model_loader.cpp
   config/daemon_config.cpp)
 add_library(helix::config ALIAS helix_config)
-target_include_directories(helix_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(helix_config PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
 target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
@@ -27,7 +28,8 @@ add_library(helix_runtime STATIC
   script/csv_log.cpp
   script/async_csv_log.cpp)
 add_library(helix::runtime ALIAS helix_runtime)
-target_include_directories(helix_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(helix_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
 find_package(Boost REQUIRED)  # header-only: boost::lockfree (the logging thread's queue)
 find_package(Threads REQUIRED)
 target_link_libraries(helix_runtime PUBLIC helix::config helix::planners Boost::headers Threads::Threads)

@@ -10,7 +10,8 @@ add_library(helix_security STATIC
   src/profile_check.cpp
   src/keystore.cpp)
 add_library(helix::security ALIAS helix_security)
-target_include_directories(helix_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(helix_security PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # calibration for its atomic file writer (atomic_file.hpp), config for the YAML reader.
 target_link_libraries(helix_security
   PUBLIC helix::kinematics

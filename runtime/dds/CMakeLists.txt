@@ -31,7 +31,8 @@ add_custom_command(
 add_library(helix_dds_types STATIC ${helix_idl_sources})
 add_library(helix::dds_types ALIAS helix_dds_types)
 # Included as <helix/msg/JointState.h>; SYSTEM so generated code is not held to -Werror.
-target_include_directories(helix_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(helix_dds_types SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_include_directories(helix_dds_types PUBLIC $<INSTALL_INTERFACE:include>)
 target_include_directories(helix_dds_types PRIVATE ${helix_idl_out})
 target_compile_options(helix_dds_types PRIVATE -w)
 target_link_libraries(helix_dds_types PUBLIC fastcdr fastrtps)
@@ -47,7 +48,8 @@ add_library(helix_dds STATIC
   dds_arm_backend.cpp
   dds_client.cpp)
 add_library(helix::dds ALIAS helix_dds)
-target_include_directories(helix_dds PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(helix_dds PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/helix/runtime>)
 target_link_libraries(helix_dds PUBLIC helix_dds_types helix::config helix::security Boost::headers Threads::Threads)
 target_compile_definitions(helix_dds PUBLIC
   HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")

@@ -4,13 +4,15 @@
 
 #include <string>
 
+#include "config/data_files.hpp"
+
 namespace helix::dds {
 
 inline constexpr const char* kDefaultProfileName = "helix_loopback";
 inline constexpr int kMaxDomainId = 232;  // UDP ports 7400 + 250 * domain must fit in 16 bits
 
 struct DdsSettings {
-  std::string profile_file = HELIX_DEFAULT_DDS_PROFILE;  // config/dds/loopback.xml
+  std::string profile_file = config::data_file("config/dds/loopback.xml", HELIX_DEFAULT_DDS_PROFILE);
   std::string profile_name = kDefaultProfileName;
   int domain_id = 0;
   std::string topic_prefix = "helix";

@@ -6,12 +6,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "config/data_files.hpp"
 #include "config/robot_model_loader.hpp"
 
 namespace helix::cli {
 
 void add_model_options(CLI::App& app, ModelOptions& options) {
-  options.config = HELIX_DEFAULT_CONFIG;
+  options.config = config::data_file("config/panda.yaml", HELIX_DEFAULT_CONFIG);
   app.add_option("--config,--model", options.config, "robot model file (YAML)")->capture_default_str();
   app.add_option("--tool", options.tool, "tool from the model file (default: the file's default_tool)");
 }

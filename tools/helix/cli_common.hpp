@@ -13,7 +13,7 @@
 namespace helix::cli {
 
 struct ModelOptions {
-  std::string config;  // robot model YAML; defaults to the source tree's config/panda.yaml
+  std::string config;  // robot model YAML; defaults to config/panda.yaml (config::data_file)
   std::string tool;    // empty: the file's default tool
 };
 

@@ -19,6 +19,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "config/data_files.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
 #include "helix/kinematics/joint_frames.hpp"
@@ -40,7 +41,7 @@ struct RenderOptions {
   ModelOptions model;
   std::string out = "helix_plot";  // writes out.json, out.png, out.svg
   std::string python = HELIX_PLOT_PYTHON;
-  std::string script = HELIX_PLOT_SCRIPT;
+  std::string script = config::data_file("plot/helix_plot.py", HELIX_PLOT_SCRIPT);
   std::string title;
   bool data_only = false;
 };

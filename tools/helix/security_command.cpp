@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "config/data_files.hpp"
 #include "helix/input_error.hpp"
 #include "helix/security/keystore.hpp"
 #include "helix/security/profile_check.hpp"
@@ -88,7 +89,7 @@ void run_check(const SecurityOptions& o) {
 void register_security_command(CLI::App& app) {
   auto options = std::make_shared<SecurityOptions>();
   SecurityOptions& o = *options;
-  o.keystore.base_profile = HELIX_DEFAULT_DDS_PROFILE;
+  o.keystore.base_profile = config::data_file("config/dds/loopback.xml", HELIX_DEFAULT_DDS_PROFILE);
   auto* security = app.add_subcommand("security", "DDS Security keystore for helixd and its clients");
   security->require_subcommand(1);
 

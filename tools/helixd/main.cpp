@@ -10,6 +10,7 @@
 
 #include "backend/simulated_arm.hpp"
 #include "clock/clock.hpp"
+#include "config/data_files.hpp"
 #include "config/daemon_config.hpp"
 #include "controller/request_validation.hpp"
 #include "daemon/daemon.hpp"
@@ -157,7 +158,7 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
 
 int main(int argc, char** argv) {
   CLI::App app{"helixd: the helix control daemon (fixed-rate loop, limit enforcer, DDS)"};
-  std::string config_file = HELIX_DEFAULT_DAEMON_CONFIG;
+  std::string config_file = helix::config::data_file("config/helixd.yaml", HELIX_DEFAULT_DAEMON_CONFIG);
   bool sim_time = false;
   std::string script_file;
   std::string log_file;
