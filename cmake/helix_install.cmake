@@ -90,7 +90,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${HELIX_INSTALL_DATADIR
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot/helix_plot.py DESTINATION ${HELIX_INSTALL_DATADIR}/plot)
 
 # Debian package: `cpack -G DEB` in the build tree writes helix_<version>_<arch>.deb. The tools
-# link the static helix libraries and these shared ones (checked with ldd and dpkg -S).
+# link the static helix libraries and these shared ones: the packages are dpkg -S of their
+# NEEDED entries, the versions dpkg-shlibdeps's on Debian 12.
 set(CPACK_PACKAGE_NAME helix)
 set(CPACK_PACKAGE_VENDOR "helix")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
@@ -100,10 +101,10 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "helix maintainers <helix@localhost>" CACHE STRING "Maintainer field of the .deb")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libc6, libgcc-s1, libstdc++6 (>= 12), libyaml-cpp0.7, libssl3, libtinyxml2-9")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6 (>= 2.35), libgcc-s1 (>= 3.0), libstdc++6 (>= 11), \
+libyaml-cpp0.7 (>= 0.7.0), libssl3 (>= 3.0.0), libtinyxml2-9 (>= 8.0.0)")
 if(TARGET helix_dds)
-  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libfastrtps2.9, libfastcdr1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libfastrtps2.9 (>= 2.9.1+ds), libfastcdr1 (>= 1.0.16)")
 endif()
 # helix plot draws with matplotlib; everything else works without it.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-matplotlib")
