@@ -33,6 +33,7 @@ expect_in_help() {  # expect_in_help PATH COMMAND...
   grep -qF "$path" <<< "$help" || fail "$* --help does not name $path:
 $help"
 }
+expect_in_help "$prefix/share/helix/config" "$prefix/bin/helix"
 expect_in_help "$prefix/share/helix/config/panda.yaml" "$prefix/bin/helix" kin fk
 expect_in_help "$prefix/share/helix/plot/helix_plot.py" "$prefix/bin/helix" plot robot
 expect_in_help "$prefix/share/helix/config/helixd.yaml" "$prefix/bin/helixd"
