@@ -36,3 +36,13 @@ foreach(area kinematics planners calibration runtime tools security install)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Every command in README.md's sh blocks, run as a user would type it (tests/docs/readme_commands.py),
+# helixd on domain 198.
+if(HELIX_BUILD_DAEMON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME readme_commands
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
+      --repo ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --fixtures ${HELIX_FIXTURES_DIR} --domain 198)
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 900)
+endif()
