@@ -14,7 +14,7 @@ using eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 
 // A sample a full KEEP_ALL reader refused is up to the writer's repair: under a sustained flood
 // Fast DDS 2.9.1 delivered such requests later, but to a stalled reader it never did
-// (tests/runtime/dds_bridge_test.cpp). So this history is deep enough that only a pump stalled
+// (tests/runtime/test_dds_bridge.cpp). So this history is deep enough that only a pump stalled
 // for seconds fills it, and helixd reports each refusal (refused_requests in the status).
 constexpr int kRequestReaderHistory = 16 * kRequestWriterHistory;
 // A reliable writer repairs losses (and frees its history) only after a heartbeat; Fast DDS's
