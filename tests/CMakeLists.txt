@@ -31,8 +31,18 @@ function(helix_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(area kinematics planners calibration runtime tools security)
+foreach(area kinematics planners calibration runtime tools security install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Every command in README.md's sh blocks, run as a user would type it (tests/docs/readme_commands.py),
+# helixd on domain 198.
+if(HELIX_BUILD_DAEMON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME readme_commands
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
+      --repo ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --fixtures ${HELIX_FIXTURES_DIR} --domain 198)
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 900)
+endif()

@@ -6,12 +6,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "config/data_files.hpp"
 #include "config/model_source.hpp"
 
 namespace helix::cli {
 
 void add_model_options(CLI::App& app, ModelOptions& options) {
-  options.file = HELIX_DEFAULT_CONFIG;
+  options.file = config::data_file("config/panda.yaml", HELIX_DEFAULT_CONFIG);
   app.add_option("--model,--config", options.file, "robot model: helix's YAML model or a URDF (--config: older name)")
       ->capture_default_str();
   app.add_option("--base", options.base_link, "URDF: the chain's base link (default: the URDF's root link)");
