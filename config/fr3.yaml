@@ -45,3 +45,9 @@ tools:
   hand: {rpy_deg: [0, 0, 45]}
   cylinder: {xyz: [0, 0, 0.1], rpy_deg: [0, 0, 45]}
 default_tool: flange
+
+# ROS 2 names (helixd's rt/joint_states): as Franka's ROS 2 packages (franka_description) name
+# this arm, <arm>_joint1..7 in the frame <arm>_link0; helixd.yaml's ros2.joint_prefix goes in front.
+ros:
+  joint_names: [fr3_joint1, fr3_joint2, fr3_joint3, fr3_joint4, fr3_joint5, fr3_joint6, fr3_joint7]
+  base_link: fr3_link0

@@ -38,3 +38,9 @@ dds:
   # Defaults of the DDS bridge: UDP on 127.0.0.1 only, no multicast.
   # profile_file: dds/loopback.xml
   # profile_name: helix_loopback
+
+ros2:                              # what ROS 2 tools see (README "ROS 2")
+  enabled: true                    # false: no ROS 2 topics at all
+  joint_prefix: ""                 # put in front of the model's ros: names (e.g. left_)
+  controller_name: joint_trajectory_controller
+  joint_states_rate_hz: 250        # rt/joint_states (ROS /joint_states), at most rate_hz

@@ -39,3 +39,9 @@ tools:
   hand: {rpy_deg: [0, 0, 45]}
   cylinder: {xyz: [0, 0, 0.1], rpy_deg: [0, 0, 45]}
 default_tool: flange
+
+# ROS 2 names (helixd's rt/joint_states): as Franka's ROS 2 packages (franka_description) name
+# this arm, <arm>_joint1..7 in the frame <arm>_link0; helixd.yaml's ros2.joint_prefix goes in front.
+ros:
+  joint_names: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
+  base_link: panda_link0

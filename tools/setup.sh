@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake ninja-build g++ pkg-config ccache
   libeigen3-dev libyaml-cpp-dev libcli11-dev libgtest-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen libboost-dev
-  liborocos-kdl-dev python3-matplotlib libexpat1-dev libssl-dev libtinyxml2-dev)
+  liborocos-kdl-dev python3-matplotlib libexpat1-dev libssl-dev libtinyxml2-dev
+  cyclonedds-dev cyclonedds-tools)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

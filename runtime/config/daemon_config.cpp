@@ -111,12 +111,45 @@ void read_dds(const YamlField& d, DaemonConfig& c) {
   if (d.has("topic_prefix")) c.dds.topic_prefix = d["topic_prefix"].as_string();
 }
 
+bool is_ros_name_part(const std::string& s) {
+  for (char c : s) {
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
+void read_ros2(const YamlField& r, DaemonConfig& c) {
+  r.expect_only_keys({"enabled", "joint_prefix", "controller_name", "joint_states_rate_hz"});
+  if (r.has("enabled")) c.ros2.enabled = r["enabled"].as_bool();
+  if (r.has("joint_prefix")) {
+    const YamlField f = r["joint_prefix"];
+    c.ros2.joint_prefix = f.as_string();
+    if (!is_ros_name_part(c.ros2.joint_prefix) || (!c.ros2.joint_prefix.empty() && c.ros2.joint_prefix[0] >= '0' &&
+                                                    c.ros2.joint_prefix[0] <= '9')) {
+      f.fail("may hold only letters, digits and '_', and not start with a digit, got '" + c.ros2.joint_prefix + "'");
+    }
+  }
+  if (r.has("controller_name")) {
+    const YamlField f = r["controller_name"];
+    c.ros2.controller_name = f.as_string();
+    const std::string& n = c.ros2.controller_name;
+    if (n.empty() || !is_ros_name_part(n) || (n[0] >= '0' && n[0] <= '9')) {
+      f.fail("must be a ROS name (letters, digits and '_', not starting with a digit), got '" + n + "'");
+    }
+  }
+  if (r.has("joint_states_rate_hz")) {
+    const YamlField f = r["joint_states_rate_hz"];
+    c.ros2.joint_states_rate_hz = f.as_positive_double();
+    if (c.ros2.joint_states_rate_hz > c.rate_hz) f.fail("cannot exceed rate_hz (" + f.node().Scalar() + " Hz asked)");
+  }
+}
+
 }  // namespace
 
 DaemonConfig load_daemon_config(const std::string& file) {
   const YamlField root = YamlField::load_file(file);
   root.expect_only_keys({"rate_hz", "spin_margin_us", "robot_model", "tool", "backend", "simulated_arm",
-                         "limits", "motion", "watchdog", "status_rate_hz", "dds"});
+                         "limits", "motion", "watchdog", "status_rate_hz", "dds", "ros2"});
   DaemonConfig c;
   c.source = file;
   if (root.has("rate_hz")) {
@@ -166,6 +199,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
     if (c.status_rate_hz > c.rate_hz) f.fail("cannot exceed rate_hz");
   }
   if (root.has("dds")) read_dds(root["dds"], c);
+  if (root.has("ros2")) read_ros2(root["ros2"], c);
   if (c.sim_initial_q_rad.empty()) {
     for (const JointDescription& j : c.robot.joints) c.sim_initial_q_rad.push_back(0.5 * (j.q_min_rad + j.q_max_rad));
   }

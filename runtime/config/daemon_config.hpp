@@ -21,6 +21,16 @@ struct DaemonDdsSettings {
   std::string topic_prefix;  // e.g. "helix": topics are "<prefix>/joint_state", ...
 };
 
+// The ros2: section: what helixd shows to ROS 2 tools (runtime/dds/ros2_joint_states.hpp).
+struct DaemonRos2Settings {
+  bool enabled = true;
+  // Put in front of the model's ROS joint names and base link (a second arm's "left_").
+  std::string joint_prefix;
+  // Names the controller's topics, /<controller_name>/...: ros2_control's default.
+  std::string controller_name = "joint_trajectory_controller";
+  double joint_states_rate_hz = 250.0;  // rt/joint_states; at most rate_hz
+};
+
 struct DaemonConfig {
   std::string source;  // the file it was read from
 
@@ -61,6 +71,7 @@ struct DaemonConfig {
 
   double status_rate_hz = 50.0;
   DaemonDdsSettings dds;
+  DaemonRos2Settings ros2;
 
   int joint_count() const { return static_cast<int>(robot.joints.size()); }
   int64_t period_ns() const { return static_cast<int64_t>(1e9 / rate_hz + 0.5); }

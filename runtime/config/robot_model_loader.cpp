@@ -179,12 +179,48 @@ void check_limits_after_margins(const YamlField& root, const RobotDescription& r
   }
 }
 
+bool is_ros_name(const std::string& name) {
+  // ROS 2 names: letters, digits and '_', not starting with a digit.
+  if (name.empty() || (name.front() >= '0' && name.front() <= '9')) return false;
+  for (char c : name) {
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
+void read_ros_names(const YamlField& root, RobotDescription& robot) {
+  for (const JointDescription& j : robot.joints) robot.ros_joint_names.push_back(j.name);
+  if (!root.has("ros")) return;
+  const YamlField ros = root["ros"];
+  ros.expect_only_keys({"joint_names", "base_link"});
+  if (ros.has("joint_names")) {
+    const YamlField names = ros["joint_names"];
+    if (names.size() != robot.joints.size()) {
+      names.fail("needs one name a joint (" + std::to_string(robot.joints.size()) + "), got " +
+                 std::to_string(names.size()));
+    }
+    for (size_t i = 0; i < names.size(); ++i) {
+      const std::string name = names.at(i).as_string();
+      if (!is_ros_name(name)) names.at(i).fail("'" + name + "' is not a ROS name ([A-Za-z_][A-Za-z0-9_]*)");
+      for (size_t k = 0; k < i; ++k) {
+        if (robot.ros_joint_names[k] == name) names.at(i).fail("'" + name + "' is given twice");
+      }
+      robot.ros_joint_names[i] = name;
+    }
+  }
+  if (ros.has("base_link")) {
+    const YamlField f = ros["base_link"];
+    robot.ros_base_link = f.as_string();
+    if (!is_ros_name(robot.ros_base_link)) f.fail("'" + robot.ros_base_link + "' is not a ROS frame name");
+  }
+}
+
 }  // namespace
 
 RobotDescription load_robot_model(const std::string& file) {
   const YamlField root = YamlField::load_file(file);
   root.expect_only_keys({"name", "home", "joints", "tools", "default_tool", "joint_defaults", "limit_margins",
-                         "command_rate_hz"});
+                         "command_rate_hz", "ros"});
   RobotDescription robot;
   robot.source = file;
   robot.name = root["name"].as_string();
@@ -219,6 +255,8 @@ RobotDescription load_robot_model(const std::string& file) {
   if (with_origin != 0 && with_origin != static_cast<int>(joints.size())) {
     joints.fail("joint origins must be given for every joint or for none");
   }
+
+  read_ros_names(root, robot);
 
   // Tools are offsets from the flange: T_flange_tool from xyz (m) and rpy_deg.
   const YamlField tools = root["tools"];

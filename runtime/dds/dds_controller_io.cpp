@@ -32,7 +32,8 @@ T* checked(T* entity, const std::string& what) {
 
 }  // namespace
 
-DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(participant) {
+DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings* ros2)
+    : participant_(participant) {
   set_reason(queue_full_, "busy, request queue full (capacity " +
                               std::to_string(kRequestQueueCapacity) + ")");
   auto& publisher = participant_.publisher();
@@ -68,6 +69,7 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant) : participant_(par
   rival_watch_ = participant_.subscriber().create_datareader(
       &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"), stream_reader_qos(),
       &status_writers_, fdds::StatusMask::subscription_matched());
+  if (ros2 != nullptr) ros2_joint_states_ = std::make_unique<Ros2JointStates>(participant_, *ros2);
   thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
   wake_target_.store(thread_.get(), std::memory_order_release);
 }
@@ -85,6 +87,7 @@ DdsControllerIo::~DdsControllerIo() {
   publisher.delete_datawriter(command_writer_);
   publisher.delete_datawriter(status_writer_);
   publisher.delete_datawriter(reply_writer_);
+  ros2_joint_states_.reset();
 }
 
 bool DdsControllerIo::transport_fault(runtime::Reason& why) {
@@ -141,6 +144,7 @@ void DdsControllerIo::forward_loop_samples() {
   while (state_queue_.pop(state)) {
     to_idl(state.sample, state.stamp_monotonic_ns, state_msg_);
     state_writer_->write(&state_msg_);
+    if (ros2_joint_states_) ros2_joint_states_->offer(state.sample, state.stamp_monotonic_ns);
   }
   Stamped<runtime::JointCommandSample> command;
   while (command_queue_.pop(command)) {

@@ -14,7 +14,8 @@
 // wait_for_daemon.
 //
 // Topics, under the participant's prefix: joint_state, joint_command (every tick),
-// controller_status, motion_reply (written here); motion_request (read here).
+// controller_status, motion_reply (written here); motion_request (read here). With ROS 2
+// settings also rt/joint_states (Ros2JointStates, written from the same DDS thread).
 #pragma once
 
 #include <array>
@@ -29,6 +30,7 @@
 #include "dds/dds_participant.hpp"
 #include "dds/matched_readers.hpp"
 #include "dds/pump_thread.hpp"
+#include "dds/ros2_joint_states.hpp"
 
 namespace helix::dds {
 
@@ -46,8 +48,9 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // (a client without one, or one Fast DDS never matches, is still served).
   static constexpr std::chrono::milliseconds kMatchWait{2000};
 
-  // Set-up: creates the writers, the reader and the DDS thread; throws InputError.
-  explicit DdsControllerIo(DdsParticipant& participant);
+  // Set-up: creates the writers, the reader and the DDS thread; throws InputError. ros2:
+  // publish rt/joint_states too (null: helix's own topics only).
+  explicit DdsControllerIo(DdsParticipant& participant, const Ros2Settings* ros2 = nullptr);
   ~DdsControllerIo() override;
   DdsControllerIo(const DdsControllerIo&) = delete;
   DdsControllerIo& operator=(const DdsControllerIo&) = delete;
@@ -71,6 +74,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Semaphore posts that woke the DDS thread (the loop's, the request listener's, its own):
   // with wakes coalesced, about one a tick on an idle daemon, not one a sample.
   uint64_t wake_posts() const { return thread_->posts(); }
+  // rt/joint_states samples written (0 without ROS 2 settings).
+  uint64_t ros2_joint_states_written() const { return ros2_joint_states_ ? ros2_joint_states_->written() : 0; }
 
  private:
   template <typename T, size_t N>
@@ -118,6 +123,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   std::array<Parked, kParkedCapacity> parked_{};  // oldest first
   size_t parked_count_ = 0;
 
+  std::unique_ptr<Ros2JointStates> ros2_joint_states_;  // DDS thread; null: ROS 2 off
   fdds::DataWriter* state_writer_ = nullptr;
   fdds::DataWriter* command_writer_ = nullptr;
   fdds::DataWriter* status_writer_ = nullptr;

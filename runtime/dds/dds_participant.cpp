@@ -118,8 +118,7 @@ DdsParticipant::~DdsParticipant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic& DdsParticipant::topic(const std::string& leaf, fdds::TypeSupport type) {
-  const std::string name = topic_name(settings_, leaf);
+fdds::Topic& DdsParticipant::topic_named(const std::string& name, fdds::TypeSupport type) {
   if (auto it = topics_.find(name); it != topics_.end()) return *it->second;
   type.register_type(participant_);  // registering a type twice is harmless
   fdds::Topic* created =

@@ -43,11 +43,18 @@ class DdsParticipant {
   template <typename PubSubType>
   fdds::Topic& topic(const std::string& leaf) {
     fdds::TypeSupport type(new PubSubType());
-    return topic(leaf, type);
+    return topic_named(topic_name(settings_, leaf), type);
+  }
+
+  // The topic of exactly this name, outside the prefix: ROS 2's "rt/joint_states".
+  template <typename PubSubType>
+  fdds::Topic& topic_outside_prefix(const std::string& name) {
+    fdds::TypeSupport type(new PubSubType());
+    return topic_named(name, type);
   }
 
  private:
-  fdds::Topic& topic(const std::string& leaf, fdds::TypeSupport type);
+  fdds::Topic& topic_named(const std::string& name, fdds::TypeSupport type);
 
   DdsSettings settings_;
   std::optional<security::ParticipantIdentity> identity_;

@@ -1,5 +1,6 @@
 #include "dds/dds_settings.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "helix/input_error.hpp"
@@ -31,6 +32,21 @@ void validate(const DdsSettings& settings) {
   if (settings.profile_name.empty()) {
     throw InputError(settings.profile_file, 0, "dds.profile_name", "must not be empty");
   }
+}
+
+bool apply_ros_domain_id(DdsSettings& settings) {
+  const char* value = std::getenv("ROS_DOMAIN_ID");
+  if (value == nullptr || *value == '\0') return false;
+  const std::string text = value;
+  int domain = -1;
+  const bool digits_only = text.size() <= 3 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (digits_only) domain = std::stoi(text);
+  if (domain < 0 || domain > kMaxDomainId) {
+    throw InputError("environment", 0, "ROS_DOMAIN_ID",
+                     "must be an integer in 0.." + std::to_string(kMaxDomainId) + ", got '" + text + "'");
+  }
+  settings.domain_id = domain;
+  return true;
 }
 
 std::string topic_name(const DdsSettings& settings, const std::string& leaf) {

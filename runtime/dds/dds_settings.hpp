@@ -22,6 +22,11 @@ struct DdsSettings {
 // empty, starts or ends with '/', or has characters outside [A-Za-z0-9_/], a missing profile.
 void validate(const DdsSettings& settings);
 
+// ROS 2's ROS_DOMAIN_ID, when set (and not empty), replaces settings.domain_id, so helixd and
+// its tools join the ROS 2 domain of the shell they run in; returns whether it did. A value
+// that is not an integer in 0..232 throws InputError naming ROS_DOMAIN_ID.
+bool apply_ros_domain_id(DdsSettings& settings);
+
 // "<prefix>/<leaf>", e.g. "helix/joint_state".
 std::string topic_name(const DdsSettings& settings, const std::string& leaf);
 

@@ -84,6 +84,12 @@ Shape reply_shape(int samples) {
           samples, PREALLOCATED_WITH_REALLOC_MEMORY_MODE};  // the reason is a string
 }
 
+// Unbounded types (strings, sequences): samples grow as needed.
+Shape ros2_default_shape() {
+  return {fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+          kRos2DefaultDepth, PREALLOCATED_WITH_REALLOC_MEMORY_MODE};
+}
+
 }  // namespace
 
 fdds::DataWriterQos stream_writer_qos() { return make_qos(fdds::DATAWRITER_QOS_DEFAULT, stream_shape(1)); }
@@ -106,6 +112,14 @@ fdds::DataWriterQos reply_writer_qos() {
 
 fdds::DataReaderQos reply_reader_qos() {
   return make_qos(fdds::DATAREADER_QOS_DEFAULT, reply_shape(kReplyReaderHistory));
+}
+
+fdds::DataWriterQos ros2_default_writer_qos() {
+  return make_qos(fdds::DATAWRITER_QOS_DEFAULT, ros2_default_shape());
+}
+
+fdds::DataReaderQos ros2_default_reader_qos() {
+  return make_qos(fdds::DATAREADER_QOS_DEFAULT, ros2_default_shape());
 }
 
 }  // namespace helix::dds

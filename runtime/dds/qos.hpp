@@ -41,4 +41,11 @@ fdds::DataReaderQos request_reader_qos();
 fdds::DataWriterQos reply_writer_qos();
 fdds::DataReaderQos reply_reader_qos();
 
+// ROS 2 topics (rt/...): ROS 2's default QoS profile (rmw_qos_profile_default: RELIABLE,
+// VOLATILE, KEEP_LAST 10), so every ROS 2 subscriber on its defaults matches; a reliable
+// KEEP_LAST writer overwrites its oldest sample rather than wait for a slow reader.
+inline constexpr int kRos2DefaultDepth = 10;
+fdds::DataWriterQos ros2_default_writer_qos();
+fdds::DataReaderQos ros2_default_reader_qos();
+
 }  // namespace helix::dds

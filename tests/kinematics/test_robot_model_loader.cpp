@@ -205,5 +205,50 @@ TEST(RobotModel, MissingFile) {
   }
 }
 
+// The ros: block: Franka's ROS 2 names (franka_description: <arm>_joint1..7, <arm>_link0).
+TEST(RobotModel, RosNamesAreFrankasForEachArm) {
+  for (const std::string arm : {"panda", "panda-fci", "fr3"}) {
+    const RobotDescription robot = config::load_robot_model(HELIX_SOURCE_DIR "/config/" + arm + ".yaml");
+    const std::string ros_arm = arm == "fr3" ? "fr3" : "panda";
+    ASSERT_EQ(robot.ros_joint_names.size(), 7u) << arm;
+    for (size_t i = 0; i < 7; ++i) {
+      EXPECT_EQ(robot.ros_joint_names[i], ros_arm + "_joint" + std::to_string(i + 1)) << arm;
+      EXPECT_EQ(robot.joints[i].name, "A" + std::to_string(i + 1)) << arm;  // the model's own names stay
+    }
+    EXPECT_EQ(robot.ros_base_link, ros_arm + "_link0") << arm;
+  }
+}
+
+TEST_F(BadModel, WithoutRosBlockTheJointNamesAndBaseLink) {
+  std::ifstream in(kPanda);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const size_t at = s.find("\nros:\n");
+  ASSERT_NE(at, std::string::npos);
+  const helix::testing::TempFile file("panda-no-ros.yaml");
+  file.write(s.substr(0, at + 1));
+  const RobotDescription robot = config::load_robot_model(file.path());
+  ASSERT_EQ(robot.ros_joint_names.size(), 7u);
+  EXPECT_EQ(robot.ros_joint_names[3], "A4");
+  EXPECT_EQ(robot.ros_base_link, "base_link");
+}
+
+TEST_F(BadModel, RosNamesCountMustMatchTheJoints) {
+  const int line = write_variant("panda_joint6, panda_joint7]", "panda_joint6]");
+  expect_error(line, "ros.joint_names", "needs one name a joint (7), got 6");
+}
+
+TEST_F(BadModel, RosNamesMustBeRosNamesAndUnique) {
+  int line = write_variant("panda_joint6,", "panda-joint6,");
+  expect_error(line, "ros.joint_names[5]", "is not a ROS name");
+  line = write_variant("panda_joint6,", "panda_joint1,");
+  expect_error(line, "ros.joint_names[5]", "given twice");
+  line = write_variant("base_link: panda_link0", "base_link: 'panda link0'");
+  expect_error(line, "ros.base_link", "not a ROS frame name");
+  line = write_variant("  base_link: panda_link0", "  base_frame: panda_link0");
+  expect_error(line, "ros.base_frame", "unknown key");
+}
+
 }  // namespace
 }  // namespace helix

@@ -1,6 +1,7 @@
 # DDS bridge and daemon-over-DDS tests (need Fast DDS: HELIX_BUILD_DAEMON).
 if(HELIX_BUILD_DAEMON)
   helix_add_test(dds_bridge_test SOURCES dds_bridge_test.cpp LIBS helix::dds)
+  helix_add_test(ros2_dds_test SOURCES ros2_dds_test.cpp LIBS helix::dds helix::config)
   if(TARGET helixd)
     # helixd, helixctl and helix-sim-driver run as processes from HELIX_BIN_DIR.
     helix_add_test(dds_daemon_test SOURCES dds_daemon_test.cpp LIBS helix::dds helix::config)
@@ -13,6 +14,7 @@ endif()
 # The control daemon's core: deterministic loop tests on the simulated clock.
 helix_add_test(runtime_core_test
   SOURCES latency_histogram_test.cpp fixed_rate_loop_test.cpp limit_enforcer_test.cpp daemon_config_test.cpp
+    ros2_config_test.cpp
   LIBS helix::runtime)
 helix_add_test(controller_test SOURCES controller_test.cpp script_test.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)

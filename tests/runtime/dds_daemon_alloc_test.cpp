@@ -1,6 +1,7 @@
 // The real loop (run_daemon: controller, limit enforcer, simulated arm) with the DDS bridge
 // as its ControllerIo, on a thread of the test's own, while a DDS client keeps sending
-// requests and reading every stream: after warm-up the loop thread allocates nothing.
+// requests and reading every stream: after warm-up the loop thread allocates nothing (with the
+// ROS 2 topics on, as the shipped helixd.yaml has them).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -54,7 +55,10 @@ TEST(DaemonWithDds, LoopThreadAllocatesNothingAfterWarmUp) {
       config::load_daemon_config(std::string(HELIX_SOURCE_DIR) + "/config/helixd.yaml");
   const DdsSettings settings = dds_test_settings(156, "t156");
   DdsParticipant daemon_side(settings, "daemon");
-  DdsControllerIo io(daemon_side);
+  // As helixd runs it: the shipped ros2: block on, so rt/joint_states is written too.
+  ASSERT_TRUE(config.ros2.enabled);
+  const Ros2Settings ros2 = ros2_settings(config);
+  DdsControllerIo io(daemon_side, &ros2);
   std::unique_ptr<runtime::ArmBackend> arm = runtime::make_simulated_arm(config);
   runtime::SteadyClock clock;
   runtime::StopFlag stop;

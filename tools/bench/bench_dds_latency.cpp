@@ -8,7 +8,8 @@
 // By default it starts its own helixd (simulated arm) on a private domain; --attach measures
 // a helixd that is already running. --profile / --profile-name choose the client's participant
 // profile and --daemon-profile the started helixd's (DDS Security: an operator's and helixd's
-// profile.xml from `helix security init`).
+// profile.xml from `helix security init`). --ros2 on|off starts helixd with its ROS 2 topics on
+// (this client then also subscribes rt/joint_states) or off, to compare the two.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -16,7 +17,13 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <memory>
+#include <stdexcept>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -28,6 +35,9 @@
 #include "dds/conversions.hpp"
 #include "dds/dds_client.hpp"
 #include "dds/dds_participant.hpp"
+#include "dds/qos.hpp"
+#include "dds/ros2_joint_states.hpp"
+#include "sensor_msgs/msg/JointStatePubSubTypes.h"
 
 extern char** environ;
 
@@ -74,6 +84,35 @@ std::vector<double> request_round_trips(helix::dds::DdsClient& client, int count
 }
 
 
+// A ROS 2 subscriber of /joint_states on the default QoS: takes and counts every sample (on a
+// Fast DDS thread), so helixd really serialises and sends them.
+class Ros2JointStatesCounter final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit Ros2JointStatesCounter(helix::dds::DdsParticipant& participant) : participant_(participant) {
+    reader_ = participant_.subscriber().create_datareader(
+        &participant_.topic_outside_prefix<sensor_msgs::msg::JointStatePubSubType>(helix::dds::kRos2JointStatesTopic),
+        helix::dds::ros2_default_reader_qos(), this);
+    if (reader_ == nullptr) throw std::runtime_error("could not create the rt/joint_states reader");
+  }
+  ~Ros2JointStatesCounter() override {
+    reader_->set_listener(nullptr);
+    participant_.subscriber().delete_datareader(reader_);
+  }
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&message_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) received_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+  uint64_t received() const { return received_.load(std::memory_order_relaxed); }
+
+ private:
+  helix::dds::DdsParticipant& participant_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  sensor_msgs::msg::JointState message_;
+  std::atomic<uint64_t> received_{0};
+};
+
 pid_t spawn_helixd(const std::string& config_file) {
   const std::string helixd = std::string(HELIX_BIN_DIR) + "/helixd";
   std::vector<char*> args = {const_cast<char*>(helixd.c_str()), const_cast<char*>("--config"),
@@ -109,6 +148,12 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "measurement time")->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--attach", attach, "measure a running helixd instead of starting one");
+  std::string ros2 = "on";
+  app.add_option("--ros2", ros2,
+                 "the started helixd's ros2.enabled; on: this client also subscribes rt/joint_states (as a ROS 2 "
+                 "node on its default QoS would)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   pid_t child = -1;
@@ -126,6 +171,7 @@ int main(int argc, char** argv) {
       dds_yaml += "\n  profile_file: " + daemon_profile + "\n  profile_name: " + dds.profile_name;
     }
     yaml = std::regex_replace(yaml, std::regex("topic_prefix: *helix"), dds_yaml);
+    if (ros2 == "off") yaml = std::regex_replace(yaml, std::regex("enabled: *true"), "enabled: false");
     const std::string config_file = "/tmp/bench_dds_latency_helixd.yaml";
     std::ofstream(config_file) << yaml;
     child = spawn_helixd(config_file);
@@ -138,6 +184,8 @@ int main(int argc, char** argv) {
   {
     helix::dds::DdsParticipant participant(dds, "bench_dds_latency");
     helix::dds::DdsClient client(participant, 256);
+    std::unique_ptr<Ros2JointStatesCounter> ros2_counter;
+    if (ros2 == "on") ros2_counter = std::make_unique<Ros2JointStatesCounter>(participant);
     if (!client.wait_for_streams(std::chrono::seconds(20))) {
       std::fprintf(stderr, "bench_dds_latency: no helixd on domain %d prefix %s\n", dds.domain_id,
                    dds.topic_prefix.c_str());
@@ -169,6 +217,13 @@ int main(int argc, char** argv) {
       std::printf("joint_state latency helixd -> client (loopback UDP, %zu samples in %g s, %llu lost)\n",
                   latency_us.size(), seconds, static_cast<unsigned long long>(lost));
       print_percentiles(latency_us);
+      if (ros2_counter) {
+        const uint64_t received = ros2_counter->received();
+        std::printf("rt/joint_states (ROS 2 default QoS) received %llu samples since start-up\n",
+                    static_cast<unsigned long long>(received));
+      } else {
+        std::printf("rt/joint_states: not subscribed (--ros2 off: helixd runs with ros2.enabled: false)\n");
+      }
       if (requests > 0) {
         int unanswered = 0;
         if (!client.wait_for_daemon(std::chrono::seconds(20))) {

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   app.add_option("--profile-name", dds.profile_name, "participant profile")->capture_default_str();
-  app.add_option("--domain", dds.domain_id, "DDS domain id")
+  app.add_option("--domain", dds.domain_id, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")
       ->check(CLI::Range(0, helix::dds::kMaxDomainId))
       ->capture_default_str();
   app.add_option("--prefix", dds.topic_prefix, "topic prefix (as helixd's)")->capture_default_str();
@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop.store(true); });
   std::signal(SIGTERM, [](int) { g_stop.store(true); });
   try {
+    // ROS_DOMAIN_ID replaces the default domain; an explicit --domain is more specific still.
+    if (app.get_option("--domain")->count() == 0) helix::dds::apply_ros_domain_id(dds);
     return run(dds, joints, q, rate_hz, lag_s, duration_s);
   } catch (const helix::InputError& e) {
     std::cerr << "helix-sim-driver: " << e.what() << "\n";

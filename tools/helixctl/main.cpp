@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--profile-name", o.dds.profile_name, "participant profile in that file")
       ->capture_default_str();
-  app.add_option("--domain", o.dds.domain_id, "DDS domain id")
+  app.add_option("--domain", o.dds.domain_id, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")
       ->check(CLI::Range(0, helix::dds::kMaxDomainId))
       ->capture_default_str();
   app.add_option("--prefix", o.dds.topic_prefix, "topic prefix")->capture_default_str();
@@ -381,6 +381,8 @@ int main(int argc, char** argv) {
   // input is exit 2 whether or not a daemon runs.
   const auto send = [&o](RequestKind kind) { return send_request(build_request(kind, o), o); };
   try {
+    // ROS_DOMAIN_ID replaces the default domain; an explicit --domain is more specific still.
+    if (app.get_option("--domain")->count() == 0) helix::dds::apply_ros_domain_id(o.dds);
     if (*move_joints) return send(RequestKind::kMoveJoints);
     if (*move_pose) return send(RequestKind::kMovePose);
     if (*move_point) return send(RequestKind::kMovePoint);

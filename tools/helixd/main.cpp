@@ -91,6 +91,7 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
   if (!config.dds.profile_name.empty()) settings.profile_name = config.dds.profile_name;
   if (!config.dds.topic_prefix.empty()) settings.topic_prefix = config.dds.topic_prefix;
   settings.domain_id = config.dds.domain_id;
+  const bool domain_from_ros = helix::dds::apply_ros_domain_id(settings);  // ROS 2's shells set it
   helix::dds::validate(settings);
   helix::dds::DdsParticipant participant(settings, "helixd");
   // One daemon per domain and prefix: two would both execute every request. Looked for before
@@ -101,7 +102,8 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
                  settings.domain_id, settings.topic_prefix.c_str());
     return 1;
   }
-  helix::dds::DdsControllerIo io(participant);
+  const helix::dds::Ros2Settings ros2 = helix::dds::ros2_settings(config);
+  helix::dds::DdsControllerIo io(participant, config.ros2.enabled ? &ros2 : nullptr);
   std::unique_ptr<ArmBackend> backend;
   if (config.backend == helix::config::BackendKind::kSimulated) {
     backend = make_simulated_arm(config);
@@ -126,9 +128,14 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
     log->start();
     options.observer = log.get();
   }
-  std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d, topics %s/...\n", config.rate_hz,
+  std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d%s, topics %s/...\n", config.rate_hz,
                config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
-               settings.domain_id, settings.topic_prefix.c_str());
+               settings.domain_id, domain_from_ros ? " (ROS_DOMAIN_ID)" : "", settings.topic_prefix.c_str());
+  if (config.ros2.enabled) {
+    std::fprintf(stderr, "helixd: ROS 2: /joint_states (%s) at %g Hz, joints %s..%s, frame %s\n",
+                 helix::dds::kRos2JointStatesTopic, config.ros2.joint_states_rate_hz, ros2.joint_names.front().c_str(),
+                 ros2.joint_names.back().c_str(), ros2.frame_id.c_str());
+  }
   const int status = run_daemon(config, clock, io, *backend, g_stop, options);
   if (log) {
     const uint64_t dropped = log->dropped_records();

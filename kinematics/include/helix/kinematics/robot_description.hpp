@@ -40,6 +40,11 @@ struct RobotDescription {
   bool has_jerk_limits = false;
   LimitMargins margins;
   double command_rate_hz = 0.0;  // the rate the arm's interface takes commands at; 0: not given
+  // How ROS 2 names this arm (the file's ros: block, as the vendor's ROS packages name it): one
+  // name a joint, in joint order, and the frame its joint states are given in. Without the
+  // block: the joints' own names and "base_link".
+  std::vector<std::string> ros_joint_names;
+  std::string ros_base_link = "base_link";
 
   const ToolDescription* find_tool(const std::string& tool) const {
     for (const auto& t : tools) {

@@ -1,0 +1,201 @@
+// helixd as a ROS 2 machine sees it, through a second DDS vendor: Cyclone DDS 0.10 in its own
+// process (cyclone_joint_states_probe), on loopback without multicast
+// (config/dds/cyclone_loopback.xml). It receives rt/joint_states with Franka's names and the
+// measured values while helixctl moves the arm; it finds helixd on ROS_DOMAIN_ID; and with
+// ros2.enabled: false there is nothing for it. Domains 203..205.
+#include <gtest/gtest.h>
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child_process.hpp"
+#include "dds_test_support.hpp"
+
+namespace helix {
+namespace {
+
+using helix::testing::ChildProcess;
+using helix::testing::read_text_file;
+using helix::testing::run_command;
+
+const std::string kBin = HELIX_BIN_DIR;
+const std::string kSource = HELIX_SOURCE_DIR;
+const std::string kCycloneConfig = kSource + "/config/dds/cyclone_loopback.xml";
+constexpr double kDeg = M_PI / 180.0;
+
+struct JointStatesSample {
+  int64_t stamp_ns = 0;
+  std::string frame_id;
+  std::vector<std::string> names;
+  std::vector<double> position;
+  std::vector<double> velocity;
+  int efforts = -1;
+};
+
+// The probe's "sample ..." lines.
+std::vector<JointStatesSample> parse_samples(const std::string& log) {
+  std::vector<JointStatesSample> samples;
+  std::istringstream lines(log);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream in(line);
+    std::string word;
+    in >> word;
+    if (word != "sample") continue;
+    JointStatesSample s;
+    int64_t sec = 0, nanosec = 0;
+    size_t count = 0;
+    in >> sec >> nanosec >> s.frame_id >> count;
+    s.stamp_ns = sec * 1'000'000'000 + nanosec;
+    s.names.resize(count);
+    s.position.resize(count);
+    s.velocity.resize(count);
+    for (auto& n : s.names) in >> n;
+    for (auto& p : s.position) in >> p;
+    for (auto& v : s.velocity) in >> v;
+    in >> word >> s.efforts;
+    if (in && word == "efforts") samples.push_back(s);
+  }
+  return samples;
+}
+
+int64_t realtime_now_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_REALTIME, &t);
+  return static_cast<int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+bool wait_for_text(const ChildProcess& child, const std::string& text, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (child.log().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+// helixd on the shipped settings, on the test's domain and prefix, ROS 2 on or off.
+class Helixd {
+ public:
+  Helixd(const std::string& name, int domain_id, const std::string& prefix, bool ros2_enabled = true) {
+    const std::string dir = ::testing::TempDir() + "helixd_ros2_" + name;
+    std::filesystem::create_directories(dir);
+    const std::string config = dir + "/helixd.yaml";
+    std::string yaml = read_text_file(kSource + "/config/helixd.yaml");
+    yaml = std::regex_replace(yaml, std::regex("robot_model: *panda.yaml"), "robot_model: " + kSource + "/config/panda.yaml");
+    yaml = std::regex_replace(yaml, std::regex("domain_id: *0"), "domain_id: " + std::to_string(domain_id));
+    yaml = std::regex_replace(yaml, std::regex("topic_prefix: *helix"), "topic_prefix: " + prefix);
+    if (!ros2_enabled) yaml = std::regex_replace(yaml, std::regex("enabled: *true"), "enabled: false");
+    std::ofstream(config) << yaml;
+    process_ = std::make_unique<ChildProcess>(std::vector<std::string>{kBin + "/helixd", "--config", config},
+                                              dir + "/helixd.log");
+  }
+  ChildProcess& process() { return *process_; }
+
+ private:
+  std::unique_ptr<ChildProcess> process_;
+};
+
+std::unique_ptr<ChildProcess> start_probe(const std::string& name, int domain_id, double seconds) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{kBin + "/cyclone_joint_states_probe", "--domain", std::to_string(domain_id), "--seconds",
+                               std::to_string(seconds), "--config", kCycloneConfig},
+      ::testing::TempDir() + "cyclone_probe_" + name + ".log");
+}
+
+class CycloneSubscriber : public ::testing::Test {
+ protected:
+  // Children inherit the environment: no ROS_DOMAIN_ID of the shell running the tests.
+  void SetUp() override { unsetenv("ROS_DOMAIN_ID"); }
+};
+
+TEST_F(CycloneSubscriber, ReceivesJointStatesWithFrankasNamesWhileHelixdMoves) {
+  Helixd helixd("move", 203, "t203");
+  std::unique_ptr<ChildProcess> probe = start_probe("move", 203, 120.0);
+  ASSERT_TRUE(wait_for_text(*probe, "matched", helix::testing::kDiscoveryTimeout)) << probe->log();
+  ASSERT_TRUE(wait_for_text(*probe, "sample ", std::chrono::seconds(10))) << probe->log();
+
+  const double start_deg[7] = {0, 0, 0, -90, 0, 90, 0};  // helixd.yaml's initial_q_deg
+  const double target_deg[7] = {20, -15, 10, -100, 5, 95, 30};
+  std::string command = kBin + "/helixctl --domain 203 --prefix t203 --timeout 20 move-joints --deg";
+  for (double d : target_deg) command += " " + std::to_string(d);
+  const testing::CommandResult moved = run_command(command);
+  ASSERT_EQ(moved.exit_code, 0) << moved.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  probe->stop();
+  const int64_t now_ns = realtime_now_ns();
+
+  const std::vector<JointStatesSample> samples = parse_samples(probe->log());
+  ASSERT_GE(samples.size(), 20u) << probe->log();
+  bool seen_moving = false;
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const JointStatesSample& s = samples[k];
+    ASSERT_EQ(s.names.size(), 7u);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(s.names[i], "panda_joint" + std::to_string(i + 1));
+    EXPECT_EQ(s.frame_id, "panda_link0");
+    EXPECT_EQ(s.efforts, 0);
+    if (k > 0) EXPECT_GE(s.stamp_ns, samples[k - 1].stamp_ns);
+    const double progress = s.position[0] / (target_deg[0] * kDeg);
+    if (progress > 0.1 && progress < 0.9) seen_moving = true;
+  }
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(samples.front().position[i], start_deg[i] * kDeg, 2e-3) << "joint " << i + 1 << " at the start";
+    EXPECT_NEAR(samples.back().position[i], target_deg[i] * kDeg, 2e-3) << "joint " << i + 1 << " at the end";
+    EXPECT_NEAR(samples.back().velocity[i], 0.0, 1e-2) << "joint " << i + 1 << " at rest";
+  }
+  EXPECT_TRUE(seen_moving) << "no sample on the way";
+  // CLOCK_REALTIME stamps, the last one within the last few seconds.
+  EXPECT_LT(now_ns - samples.back().stamp_ns, 10'000'000'000);
+  EXPECT_GT(now_ns - samples.back().stamp_ns, 0);
+}
+
+TEST_F(CycloneSubscriber, FindsHelixdOnRosDomainId) {
+  // helixd's file says domain 0; ROS_DOMAIN_ID moves it (and helixctl, which gets no --domain).
+  setenv("ROS_DOMAIN_ID", "204", 1);
+  Helixd helixd("domain", 0, "t204");
+  std::unique_ptr<ChildProcess> probe = start_probe("domain", 204, 60.0);
+  const testing::CommandResult status = run_command(kBin + "/helixctl --prefix t204 --timeout 20 status");
+  unsetenv("ROS_DOMAIN_ID");
+  EXPECT_EQ(status.exit_code, 0) << status.output;
+  EXPECT_TRUE(wait_for_text(*probe, "sample ", helix::testing::kDiscoveryTimeout)) << probe->log();
+  EXPECT_TRUE(wait_for_text(helixd.process(), "DDS domain 204 (ROS_DOMAIN_ID)", std::chrono::seconds(5)))
+      << helixd.process().log();
+}
+
+TEST_F(CycloneSubscriber, BadRosDomainIdIsExitTwoWithItsName) {
+  setenv("ROS_DOMAIN_ID", "ros", 1);
+  const testing::CommandResult ctl = run_command(kBin + "/helixctl --prefix nobody --timeout 1 status");
+  Helixd helixd("bad_domain", 0, "nobody");
+  const bool exited = helixd.process().wait_for_exit(std::chrono::seconds(20));
+  unsetenv("ROS_DOMAIN_ID");
+  EXPECT_EQ(ctl.exit_code, 2) << ctl.output;
+  EXPECT_NE(ctl.output.find("'ROS_DOMAIN_ID': must be an integer in 0..232, got 'ros'"), std::string::npos) << ctl.output;
+  ASSERT_TRUE(exited);
+  EXPECT_EQ(helixd.process().exit_code(), 2);
+  EXPECT_NE(helixd.process().log().find("'ROS_DOMAIN_ID': must be an integer"), std::string::npos)
+      << helixd.process().log();
+}
+
+TEST_F(CycloneSubscriber, SeesNothingWhenRos2IsDisabled) {
+  Helixd helixd("disabled", 205, "t205", /*ros2_enabled=*/false);
+  const testing::CommandResult status = run_command(kBin + "/helixctl --domain 205 --prefix t205 --timeout 20 status");
+  ASSERT_EQ(status.exit_code, 0) << status.output;  // helixd runs, its own topics answer
+  std::unique_ptr<ChildProcess> probe = start_probe("disabled", 205, 5.0);
+  ASSERT_TRUE(probe->wait_for_exit(std::chrono::seconds(30)));
+  EXPECT_EQ(probe->exit_code(), 1) << probe->log();
+  EXPECT_EQ(probe->log().find("matched"), std::string::npos) << probe->log();
+  EXPECT_EQ(helixd.process().log().find("ROS 2:"), std::string::npos) << helixd.process().log();
+}
+
+}  // namespace
+}  // namespace helix
