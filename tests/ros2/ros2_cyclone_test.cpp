@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "dds_test_support.hpp"
+#include "../runtime/dds_test_support.hpp"
 
 namespace helix {
 namespace {
@@ -144,7 +144,9 @@ TEST_F(CycloneSubscriber, ReceivesJointStatesWithFrankasNamesWhileHelixdMoves) {
     for (int i = 0; i < 7; ++i) EXPECT_EQ(s.names[i], "panda_joint" + std::to_string(i + 1));
     EXPECT_EQ(s.frame_id, "panda_link0");
     EXPECT_EQ(s.efforts, 0);
-    if (k > 0) EXPECT_GE(s.stamp_ns, samples[k - 1].stamp_ns);
+    if (k > 0) {
+      EXPECT_GE(s.stamp_ns, samples[k - 1].stamp_ns);
+    }
     const double progress = s.position[0] / (target_deg[0] * kDeg);
     if (progress > 0.1 && progress < 0.9) seen_moving = true;
   }

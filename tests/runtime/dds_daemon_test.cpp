@@ -59,6 +59,7 @@ class Daemon {
   Daemon(int domain_id, const std::string& prefix, const std::string& backend = "simulated",
          const std::string& instance = "")
       : settings_(dds_test_settings(domain_id, prefix)) {
+    unsetenv("ROS_DOMAIN_ID");  // a ROS 2 shell's domain would move helixd off the test's domain
     const std::string dir = ::testing::TempDir() + "helixd_" + std::to_string(domain_id) + instance;
     std::filesystem::create_directories(dir);
     config_ = dir + "/helixd.yaml";

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "dds/dds_controller_io.hpp"
 #include "dds/dds_participant.hpp"
@@ -34,15 +35,34 @@ using eprosima::fastrtps::rtps::WriterDiscoveryInfo;
 using eprosima::fastrtps::rtps::WriterProxyData;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+// What discovery announced about a writer.
+struct SeenWriter {
+  std::string type_name;
+  eprosima::fastrtps::rtps::TopicKind_t topic_kind{};
+  fdds::ReliabilityQosPolicyKind reliability{};
+  fdds::DurabilityQosPolicyKind durability{};
+  bool type_object = false;  // a type identifier, type object or XTypes type information
+  std::vector<fdds::DataRepresentationId_t> representations;
+};
+
 // Every writer discovered on the domain, by topic name.
 class WriterCatalogue final : public fdds::DomainParticipantListener {
  public:
   void on_publisher_discovery(fdds::DomainParticipant*, WriterDiscoveryInfo&& info) override {
     if (info.status != WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    const WriterProxyData& w = info.info;
+    SeenWriter seen;
+    seen.type_name = w.typeName().to_string();
+    seen.topic_kind = w.topicKind();
+    seen.reliability = w.m_qos.m_reliability.kind;
+    seen.durability = w.m_qos.m_durability.kind;
+    seen.type_object = w.has_type_id() || w.has_type() ||
+                       (w.has_type_information() && w.type_information().assigned());
+    seen.representations = w.m_qos.representation.m_value;
     std::lock_guard<std::mutex> lock(mutex_);
-    writers_.emplace(info.info.topicName().to_string(), info.info);
+    writers_.emplace(w.topicName().to_string(), seen);
   }
-  bool wait_for(const std::string& topic, std::chrono::seconds timeout, WriterProxyData* out = nullptr) {
+  bool wait_for(const std::string& topic, std::chrono::seconds timeout, SeenWriter* out = nullptr) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       {
@@ -59,13 +79,13 @@ class WriterCatalogue final : public fdds::DomainParticipantListener {
   int count_with_prefix(const std::string& prefix) {
     std::lock_guard<std::mutex> lock(mutex_);
     int n = 0;
-    for (const auto& [topic, data] : writers_) n += topic.rfind(prefix, 0) == 0 ? 1 : 0;
+    for (const auto& entry : writers_) n += entry.first.rfind(prefix, 0) == 0 ? 1 : 0;
     return n;
   }
 
  private:
   std::mutex mutex_;
-  std::map<std::string, WriterProxyData> writers_;
+  std::map<std::string, SeenWriter> writers_;
 };
 
 Ros2Settings panda_settings(double rate_hz = 250.0) {
@@ -102,18 +122,16 @@ TEST(Ros2JointStatesOnTheWire, TypeNameQosAndContentAsRos2ExpectsThem) {
   const Ros2Settings ros2 = panda_settings();
   DdsControllerIo io(daemon_side, &ros2);
 
-  WriterProxyData writer;
+  SeenWriter writer;
   ASSERT_TRUE(catalogue.wait_for("rt/joint_states", kDiscoveryTimeout, &writer));
   // ROS 2's mapping (rmw_fastrtps, rmw_cyclonedds): "rt/" + topic, type <pkg>::msg::dds_::<Type>_.
-  EXPECT_EQ(writer.typeName().to_string(), "sensor_msgs::msg::dds_::JointState_");
-  EXPECT_EQ(writer.topicKind(), eprosima::fastrtps::rtps::NO_KEY);
-  EXPECT_FALSE(writer.has_type_id());
-  EXPECT_FALSE(writer.has_type());
-  EXPECT_EQ(writer.m_qos.m_reliability.kind, fdds::RELIABLE_RELIABILITY_QOS);
-  EXPECT_EQ(writer.m_qos.m_durability.kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(writer.type_name, "sensor_msgs::msg::dds_::JointState_");
+  EXPECT_EQ(writer.topic_kind, eprosima::fastrtps::rtps::NO_KEY);
+  EXPECT_FALSE(writer.type_object);
+  EXPECT_EQ(writer.reliability, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer.durability, fdds::VOLATILE_DURABILITY_QOS);
   // Plain CDR: no representation announced (XCDR1 is the default), or XCDR1 itself.
-  const auto& representations = writer.m_qos.representation.m_value;
-  EXPECT_TRUE(representations.empty() || representations.front() == fdds::XCDR_DATA_REPRESENTATION);
+  EXPECT_TRUE(writer.representations.empty() || writer.representations.front() == fdds::XCDR_DATA_REPRESENTATION);
   // History depth is not announced in discovery; helixd's writer keeps ROS 2's 10.
   const fdds::DataWriterQos writer_qos = ros2_default_writer_qos();
   EXPECT_EQ(writer_qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
