@@ -8,8 +8,9 @@
 // By default it starts its own helixd (simulated arm) on a private domain; --attach measures
 // a helixd that is already running. --profile / --profile-name choose the client's participant
 // profile and --daemon-profile the started helixd's (DDS Security: an operator's and helixd's
-// profile.xml from `helix security init`). --ros2 on|off starts helixd with its ROS 2 topics on
-// (this client then also subscribes rt/joint_states) or off, to compare the two.
+// profile.xml from `helix security init`). --ros2 on|unread|off starts helixd with its ROS 2
+// topics on (this client then also subscribes rt/joint_states; unread: it does not, e.g. when a
+// subscriber of its own process is started beside it) or off, to compare them.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -151,8 +152,8 @@ int main(int argc, char** argv) {
   std::string ros2 = "on";
   app.add_option("--ros2", ros2,
                  "the started helixd's ros2.enabled; on: this client also subscribes rt/joint_states (as a ROS 2 "
-                 "node on its default QoS would)")
-      ->check(CLI::IsMember({"on", "off"}))
+                 "node on its default QoS would); unread: on, but this client does not subscribe it")
+      ->check(CLI::IsMember({"on", "unread", "off"}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -221,6 +222,8 @@ int main(int argc, char** argv) {
         const uint64_t received = ros2_counter->received();
         std::printf("rt/joint_states (ROS 2 default QoS) received %llu samples since start-up\n",
                     static_cast<unsigned long long>(received));
+      } else if (ros2 == "unread") {
+        std::printf("rt/joint_states: written by helixd, not subscribed by this client\n");
       } else {
         std::printf("rt/joint_states: not subscribed (--ros2 off: helixd runs with ros2.enabled: false)\n");
       }
