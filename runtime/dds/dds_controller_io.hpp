@@ -74,6 +74,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Semaphore posts that woke the DDS thread (the loop's, the request listener's, its own):
   // with wakes coalesced, about one a tick on an idle daemon, not one a sample.
   uint64_t wake_posts() const { return thread_->posts(); }
+  // Whether rt/joint_states is written: ROS 2 settings given and, under DDS Security, permitted.
+  bool ros2_joint_states_writing() const { return ros2_joint_states_ && ros2_joint_states_->writing(); }
   // rt/joint_states samples written (0 without ROS 2 settings).
   uint64_t ros2_joint_states_written() const { return ros2_joint_states_ ? ros2_joint_states_->written() : 0; }
 

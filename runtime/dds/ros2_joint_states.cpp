@@ -51,14 +51,19 @@ Ros2JointStates::Ros2JointStates(DdsParticipant& participant, const Ros2Settings
   writer_ = participant_.publisher().create_datawriter(
       &participant_.topic_outside_prefix<sensor_msgs::msg::JointStatePubSubType>(kRos2JointStatesTopic),
       ros2_default_writer_qos());
-  if (writer_ == nullptr) {
+  // Under DDS Security its permissions decide which topics helixd may write: without a grant
+  // for rt/joint_states nothing is written there (helixd says so at start), helix's topics run on.
+  if (writer_ == nullptr && !participant_.identity()) {
     throw InputError("", 0, "ros2", std::string("Fast DDS could not create the ") + kRos2JointStatesTopic + " writer");
   }
 }
 
-Ros2JointStates::~Ros2JointStates() { participant_.publisher().delete_datawriter(writer_); }
+Ros2JointStates::~Ros2JointStates() {
+  if (writer_ != nullptr) participant_.publisher().delete_datawriter(writer_);
+}
 
 void Ros2JointStates::offer(const runtime::JointStateSample& sample, uint64_t stamp_monotonic_ns) {
+  if (writer_ == nullptr) return;
   if (next_due_s_ >= 0.0 && sample.time_s + kDueSlack_s < next_due_s_) return;
   // The next one a period after this one was due; after a gap (dropped samples), a period
   // after this one.

@@ -34,7 +34,8 @@ Ros2Settings ros2_settings(const config::DaemonConfig& config);
 
 class Ros2JointStates {
  public:
-  // Set-up: creates the writer; throws InputError.
+  // Set-up: creates the writer; throws InputError. On a secure participant whose permissions
+  // grant no rt/joint_states, writes nothing instead (writing() false).
   Ros2JointStates(DdsParticipant& participant, const Ros2Settings& settings);
   ~Ros2JointStates();
   Ros2JointStates(const Ros2JointStates&) = delete;
@@ -45,6 +46,7 @@ class Ros2JointStates {
   void offer(const runtime::JointStateSample& sample, uint64_t stamp_monotonic_ns);
 
   // Any thread.
+  bool writing() const { return writer_ != nullptr; }
   uint64_t written() const { return written_.load(std::memory_order_relaxed); }
   uint64_t mismatched() const { return mismatched_.load(std::memory_order_relaxed); }
 

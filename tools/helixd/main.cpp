@@ -131,7 +131,10 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
   std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d%s, topics %s/...\n", config.rate_hz,
                config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
                settings.domain_id, domain_from_ros ? " (ROS_DOMAIN_ID)" : "", settings.topic_prefix.c_str());
-  if (config.ros2.enabled) {
+  if (config.ros2.enabled && !io.ros2_joint_states_writing()) {
+    std::fprintf(stderr, "helixd: ROS 2: DDS Security's permissions grant no %s: not written\n",
+                 helix::dds::kRos2JointStatesTopic);
+  } else if (config.ros2.enabled) {
     std::fprintf(stderr, "helixd: ROS 2: /joint_states (%s) at %g Hz, joints %s..%s, frame %s\n",
                  helix::dds::kRos2JointStatesTopic, config.ros2.joint_states_rate_hz, ros2.joint_names.front().c_str(),
                  ros2.joint_names.back().c_str(), ros2.frame_id.c_str());
