@@ -24,7 +24,7 @@ set(HELIX_INSTALL_DATADIR share/helix)
 # cmake/helixConfig.cmake.in and one more Debian package in CPACK_DEBIAN_PACKAGE_DEPENDS.
 set(helix_exported_libraries kinematics planners calibration config security runtime)
 if(TARGET helix_dds)
-  list(APPEND helix_exported_libraries dds_types dds)
+  list(APPEND helix_exported_libraries dds_types ros2_types dds)
 endif()
 
 foreach(name IN LISTS helix_exported_libraries)
@@ -45,6 +45,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/ DESTINATION ${CMAKE_INSTALL_INC
 if(TARGET helix_dds)
   install(DIRECTORY ${PROJECT_BINARY_DIR}/runtime/dds/generated/helix/msg/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/helix/msg FILES_MATCHING PATTERN "*.h")
+  install(DIRECTORY ${PROJECT_BINARY_DIR}/runtime/dds/generated/ros2/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/helix/ros2 FILES_MATCHING PATTERN "*.h")
   # The build tree's default profile is the source tree's file; a program built against the
   # installed package gets the installed copy instead.
   get_target_property(helix_dds_definitions helix_dds INTERFACE_COMPILE_DEFINITIONS)
