@@ -15,6 +15,9 @@ option(HELIX_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark and 
 option(HELIX_BUILD_DAEMON "Build helixd/helixctl (needs Fast DDS and fastddsgen)" ON)
 option(HELIX_WERROR "Treat warnings as errors" ON)
 option(HELIX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(HELIX_SANITIZE_THREAD "Build with the thread sanitizer (not with HELIX_SANITIZE)" OFF)
+# libFuzzer targets (tests/fuzz): needs clang; tools/fuzz.sh configures build-fuzz/ with it.
+option(HELIX_FUZZ "Build the libFuzzer targets with clang, AddressSanitizer and UBSan" OFF)
 # The kinematics hot path (kinematics/simd_frame.hpp, sincos.hpp) is written for vector
 # registers; without AVX its four-lane columns are emulated and run about 3x slower. Turn this
 # off for binaries that must run on other x86-64 CPUs than the build machine's.
@@ -52,20 +55,45 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # function taking them here is inline, so there is no such boundary.
   add_compile_options(-Wno-psabi)
 endif()
-if(HELIX_WERROR)
-  add_compile_options(-Werror)
+if(HELIX_SANITIZE AND HELIX_SANITIZE_THREAD)
+  message(FATAL_ERROR "HELIX_SANITIZE and HELIX_SANITIZE_THREAD cannot be combined")
 endif()
 if(HELIX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # No recovery from UB: a finding fails the test instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(HELIX_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(HELIX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HELIX_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  # Every library is instrumented for coverage; only the targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HELIX_SANITIZE OR HELIX_SANITIZE_THREAD OR HELIX_FUZZ)
+  # GCC's instrumentation brings its own false -Wmaybe-uninitialized/-Wnull-dereference
+  # reports; the plain build keeps warnings as errors, the sanitizer builds look for run-time
+  # findings only.
+  set(HELIX_WERROR OFF CACHE BOOL "" FORCE)
+endif()
+if(HELIX_WERROR)
+  add_compile_options(-Werror)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# One library per concept; dependencies flow kinematics <- planners <- runtime, kinematics <- calibration.
+# One library per concept; dependencies flow kinematics <- planners <- runtime, kinematics <- calibration,
+# and io (file reading and atomic writing) <- calibration, config, runtime.
 add_subdirectory(kinematics)
+add_subdirectory(io)
 add_subdirectory(planners)
 add_subdirectory(calibration)
 add_subdirectory(runtime)
@@ -75,4 +103,8 @@ if(HELIX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+# The fuzz targets (HELIX_FUZZ) and, in every build with tests, their corpus replays.
+if(HELIX_FUZZ OR HELIX_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -4,11 +4,10 @@ add_library(helix_calibration STATIC
   src/registration.cpp
   src/pivot.cpp
   src/text_lines.cpp
-  src/atomic_file.cpp
   src/pa1_files.cpp
   src/pa1.cpp
   src/hand_eye.cpp
   src/point_file.cpp)
 add_library(helix::calibration ALIAS helix_calibration)
 target_include_directories(helix_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(helix_calibration PUBLIC helix::kinematics)
+target_link_libraries(helix_calibration PUBLIC helix::kinematics helix::io)

@@ -5,7 +5,7 @@ add_library(helix_config STATIC
   config/daemon_config.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp)
+target_link_libraries(helix_config PUBLIC helix::kinematics helix::io yaml-cpp)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)
@@ -25,9 +25,10 @@ add_library(helix_runtime STATIC
   daemon/daemon.cpp
   script/script.cpp
   script/csv_log.cpp
+  script/rotating_log_file.cpp
   script/async_csv_log.cpp)
 add_library(helix::runtime ALIAS helix_runtime)
 target_include_directories(helix_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Boost REQUIRED)  # header-only: boost::lockfree (the logging thread's queue)
 find_package(Threads REQUIRED)
-target_link_libraries(helix_runtime PUBLIC helix::config helix::planners Boost::headers Threads::Threads)
+target_link_libraries(helix_runtime PUBLIC helix::config helix::planners helix::io Boost::headers Threads::Threads)

@@ -1,3 +1,10 @@
+# The exit-status table of every tool (0 done, 1 refused/failed, 2 bad input, 3 no daemon) and
+# CLI11's errors mapped onto it: tools/common/cli_exit.hpp, header-only.
+add_library(helix_cli_exit INTERFACE)
+add_library(helix::cli_exit ALIAS helix_cli_exit)
+target_include_directories(helix_cli_exit INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_cli_exit INTERFACE helix::kinematics CLI11::CLI11)
+
 # The offline tool `helix`: one file per subcommand, registered in helix/main.cpp.
 add_executable(helix
   helix/main.cpp
@@ -8,7 +15,7 @@ add_executable(helix
   helix/calib_command.cpp
   helix/plot_command.cpp
   helix/trace_csv.cpp)
-target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config CLI11::CLI11)
+target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config helix::cli_exit)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
 # python3-matplotlib; a python3 earlier on PATH (pyenv) may not, hence the absolute path.
@@ -19,7 +26,7 @@ target_compile_definitions(helix PRIVATE
 
 # helixd, the control daemon; without DDS it still runs --sim-time scripts.
 add_executable(helixd helixd/main.cpp)
-target_link_libraries(helixd PRIVATE helix::runtime CLI11::CLI11)
+target_link_libraries(helixd PRIVATE helix::runtime helix::cli_exit)
 target_compile_definitions(helixd PRIVATE HELIX_DEFAULT_DAEMON_CONFIG="${PROJECT_SOURCE_DIR}/config/helixd.yaml")
 if(TARGET helix_dds)
   target_link_libraries(helixd PRIVATE helix::dds)

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake ninja-build g++ pkg-config ccache
   libeigen3-dev libyaml-cpp-dev libcli11-dev libgtest-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen libboost-dev
-  liborocos-kdl-dev python3-matplotlib libexpat1-dev)
+  liborocos-kdl-dev python3-matplotlib libexpat1-dev
+  clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,5 +23,13 @@ fi
 # ccache keeps compiled objects between clones and runs on this machine (CI builds a fresh
 # clone each time); CCACHE_BASEDIR makes its keys independent of where the clone lives.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@"
-cmake --build build
+# HELIX_BUILD_DIR (default build) and HELIX_BUILD_TARGETS (default all) let tools/test.sh
+# build its sanitizer trees with the same steps; extra arguments go to cmake.
+build_dir="${HELIX_BUILD_DIR:-build}"
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@"
+if [ -n "${HELIX_BUILD_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086 # a space-separated list of targets
+  cmake --build "$build_dir" --target $HELIX_BUILD_TARGETS
+else
+  cmake --build "$build_dir"
+fi

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "helix/calibration/atomic_file.hpp"
 #include "helix/calibration/text_lines.hpp"
+#include "helix/io/atomic_file.hpp"
 
 namespace helix::calibration {
 namespace {
@@ -170,7 +170,7 @@ std::string format_output1(const Output1& output) {
 }
 
 void write_output1(const std::string& path, const Output1& output) {
-  write_file_atomically(path, format_output1(output));
+  io::write_file_atomically(path, format_output1(output));
 }
 
 }  // namespace helix::calibration

@@ -34,7 +34,11 @@ PivotResult pivot_calibration(const std::vector<Mat4>& frames, const ErrorContex
   }
   const Eigen::VectorXd x = svd.solve(rhs);
   PivotResult out{x.head<3>(), x.tail<3>(), 0.0};
-  out.rms_residual = std::sqrt((A * x - rhs).squaredNorm() / static_cast<double>(n));
+  // stableNorm: large positions (1e155) would overflow a sum of squares.
+  out.rms_residual = (A * x - rhs).stableNorm() / std::sqrt(static_cast<double>(n));
+  if (!x.allFinite() || !std::isfinite(out.rms_residual)) {
+    where.fail("the pivot solution is not finite (positions too large to compute with)");
+  }
   return out;
 }
 

@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace helix::calibration {
 namespace {
@@ -13,6 +15,13 @@ namespace {
 constexpr double kCollinearRatio = 1e-9;
 // Absolute spread (mm or m, whatever the data uses) below which all points coincide.
 constexpr double kCoincidentSpread = 1e-12;
+// Centred coordinates beyond this magnitude are scaled by a power of two before the products of
+// H and M_i (which square them: 1e155 would overflow to inf and the SVD return a zero
+// "rotation"). A power of two scales exactly, so the rotation is the one of the unscaled data.
+// (Spreads below kCoincidentSpread are refused, so tiny sets need no scaling.)
+constexpr double kLargestUnscaled = 1e100;
+// A result whose rotation is further than this from orthonormal with det +1 is not a frame.
+constexpr double kRigidTolerance = 1e-9;
 
 void check_spread(const Points& P, const char* which, const ErrorContext& where) {
   const Points centred = P.colwise() - P.rowwise().mean();
@@ -93,6 +102,9 @@ void check_registration_input(const Points& from, const Points& to, const ErrorC
                "): a rigid frame needs 3 non-collinear points");
   }
   if (!from.allFinite() || !to.allFinite()) where.fail("a coordinate is NaN or infinite");
+  if (!from.rowwise().mean().allFinite() || !to.rowwise().mean().allFinite()) {
+    where.fail("coordinates too large to compute with: their mean overflows");
+  }
   check_spread(from, "source", where);
   check_spread(to, "target", where);
 }
@@ -102,8 +114,17 @@ Registration register_points(const Points& from, const Points& to, RegistrationM
   check_registration_input(from, to, where);
   const Vec3 from_mean = from.rowwise().mean();
   const Vec3 to_mean = to.rowwise().mean();
-  const Points a = from.colwise() - from_mean;
-  const Points b = to.colwise() - to_mean;
+  Points a = from.colwise() - from_mean;
+  Points b = to.colwise() - to_mean;
+  const double largest = std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
+  double scale = 1.0;
+  if (std::isfinite(largest) && largest > kLargestUnscaled) {
+    int exponent = 0;
+    std::frexp(largest, &exponent);  // largest = m 2^exponent, m in [0.5, 1)
+    scale = std::ldexp(1.0, exponent - 1);  // scaled into [1, 2); 2^1023 at most, finite
+    a /= scale;
+    b /= scale;
+  }
   const Mat3 H = a * b.transpose();
 
   Mat3 R;
@@ -119,8 +140,18 @@ Registration register_points(const Points& from, const Points& to, RegistrationM
       break;
   }
   Registration out{make_transform(R, to_mean - R * from_mean), 0.0};
-  const Points residual = (R * from).colwise() + out.F.topRightCorner<3, 1>() - to;
-  out.rms_residual = std::sqrt(residual.colwise().squaredNorm().mean());
+  // R from + p - to = R a - b for the centred sets; in the scaled units, so it cannot overflow.
+  const Points residual = R * a - b;
+  out.rms_residual = scale * std::sqrt(residual.colwise().squaredNorm().mean());
+  // The last line of defence against data no scaling can save (coordinates near the largest
+  // double overflow in the means): never print a NaN or non-rigid frame as a result.
+  if (!is_rigid_transform(out.F, kRigidTolerance) || !std::isfinite(out.rms_residual)) {
+    char largest_text[32];
+    std::snprintf(largest_text, sizeof largest_text, "%.3g",
+                  std::max(from.cwiseAbs().maxCoeff(), to.cwiseAbs().maxCoeff()));
+    where.fail(std::string("the registration is not a finite rigid transform: coordinates up to ") +
+               largest_text + " too large to compute with");
+  }
   return out;
 }
 

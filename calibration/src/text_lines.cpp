@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "helix/io/input_file.hpp"
+
 namespace helix::calibration {
 namespace {
 
@@ -17,7 +19,10 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
-TextLines::TextLines(std::string path) : path_(std::move(path)), in_(path_) {
+TextLines::TextLines(std::string path) : path_(std::move(path)) {
+  // A directory opens as a stream and then fails on the first read: say so up front.
+  io::require_readable_file(path_);
+  in_.open(path_);
   if (!in_) throw InputError(path_, 0, "", std::string("cannot open: ") + std::strerror(errno));
 }
 

@@ -1,6 +1,7 @@
 #include "config/daemon_config.hpp"
 
 #include <filesystem>
+#include <initializer_list>
 #include <numbers>
 
 #include "config/robot_model_loader.hpp"
@@ -17,6 +18,30 @@ std::string resolve(const std::string& config_file, const std::string& path) {
   return (std::filesystem::path(config_file).parent_path() / path).lexically_normal().string();
 }
 
+// helixd.yaml gives every setting (only dds.profile_file and dds.profile_name may be left out,
+// and simulated_arm with an external backend): a missing key is a file cut short or a setting
+// forgotten, never a silent default. Keys are checked in file order, so the first missing one
+// is where a truncated file ends.
+void require_keys(const YamlField& section, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) {
+    if (!section.has(key)) {
+      throw InputError(section.file(), section.line(), section.path().empty() ? key : section.path() + "." + key,
+                       "missing key (helixd.yaml gives every setting; a file without it may have been cut short)");
+    }
+    const YamlField f = section[key];
+    if (f.node().IsNull()) f.fail("has no value (helixd.yaml gives every setting; a file without it may have been cut short)");
+  }
+}
+
+// The same for a setting given in one of two units.
+void require_one_of(const YamlField& section, const char* key, const char* other) {
+  if (!section.has(key) && !section.has(other)) {
+    throw InputError(section.file(), section.line(), section.path() + "." + key,
+                     std::string("missing key (or ") + other +
+                         "; helixd.yaml gives every setting, a file without it may have been cut short)");
+  }
+}
+
 double read_fraction(const YamlField& f) {
   const double v = f.as_double();
   if (!(v > 0.0 && v <= 1.0)) f.fail("must be in (0, 1], got " + f.node().Scalar());
@@ -31,6 +56,8 @@ int read_positive_int(const YamlField& f) {
 
 void read_simulated_arm(const YamlField& s, DaemonConfig& c) {
   s.expect_only_keys({"lag_time_constant_s", "initial_q_rad", "initial_q_deg"});
+  require_keys(s, {"lag_time_constant_s"});
+  require_one_of(s, "initial_q_deg", "initial_q_rad");
   if (s.has("lag_time_constant_s")) {
     const YamlField f = s["lag_time_constant_s"];
     c.sim_lag_time_constant_s = f.as_double();
@@ -57,6 +84,8 @@ void read_simulated_arm(const YamlField& s, DaemonConfig& c) {
 void read_limits(const YamlField& l, DaemonConfig& c) {
   l.expect_only_keys({"position_margin_rad", "position_margin_deg", "velocity_fraction",
                       "use_acceleration_limits", "acceleration_fraction"});
+  require_one_of(l, "position_margin_deg", "position_margin_rad");
+  require_keys(l, {"velocity_fraction", "use_acceleration_limits", "acceleration_fraction"});
   if (l.has("position_margin_rad") && l.has("position_margin_deg")) {
     l["position_margin_deg"].fail("give either position_margin_rad or position_margin_deg, not both");
   }
@@ -78,6 +107,8 @@ void read_limits(const YamlField& l, DaemonConfig& c) {
 void read_motion(const YamlField& m, DaemonConfig& c) {
   m.expect_only_keys({"move_acceleration_rad_s2", "completion_tolerance_rad", "settle_timeout_s",
                       "ik_max_iterations", "point_max_iterations", "max_requests_per_tick"});
+  require_keys(m, {"move_acceleration_rad_s2", "completion_tolerance_rad", "settle_timeout_s", "ik_max_iterations",
+                   "point_max_iterations", "max_requests_per_tick"});
   if (m.has("move_acceleration_rad_s2")) c.move_acceleration_rad_s2 = m["move_acceleration_rad_s2"].as_positive_double();
   if (m.has("completion_tolerance_rad")) c.completion_tolerance_rad = m["completion_tolerance_rad"].as_positive_double();
   if (m.has("settle_timeout_s")) c.settle_timeout_s = m["settle_timeout_s"].as_positive_double();
@@ -88,12 +119,14 @@ void read_motion(const YamlField& m, DaemonConfig& c) {
 
 void read_watchdog(const YamlField& w, DaemonConfig& c) {
   w.expect_only_keys({"max_consecutive_overruns", "stale_state_timeout_s"});
+  require_keys(w, {"max_consecutive_overruns", "stale_state_timeout_s"});
   if (w.has("max_consecutive_overruns")) c.max_consecutive_overruns = read_positive_int(w["max_consecutive_overruns"]);
   if (w.has("stale_state_timeout_s")) c.stale_state_timeout_s = w["stale_state_timeout_s"].as_positive_double();
 }
 
 void read_dds(const YamlField& d, DaemonConfig& c) {
   d.expect_only_keys({"domain_id", "profile_file", "profile_name", "topic_prefix"});
+  require_keys(d, {"domain_id", "topic_prefix"});
   if (d.has("domain_id")) {
     const YamlField f = d["domain_id"];
     c.dds.domain_id = f.as_int();
@@ -111,9 +144,12 @@ void read_dds(const YamlField& d, DaemonConfig& c) {
 }  // namespace
 
 DaemonConfig load_daemon_config(const std::string& file) {
-  const YamlField root = YamlField::load_file(file);
+  const YamlField root = YamlField::load_file(file, YamlField::kDefaultMaxBytes, "helixd.yaml");
   root.expect_only_keys({"rate_hz", "spin_margin_us", "robot_model", "tool", "backend", "simulated_arm",
                          "limits", "motion", "watchdog", "status_rate_hz", "dds"});
+  require_keys(root, {"rate_hz", "spin_margin_us", "robot_model", "tool", "backend"});
+  if (root["backend"].as_string() == "simulated") require_keys(root, {"simulated_arm"});
+  require_keys(root, {"limits", "motion", "watchdog", "status_rate_hz", "dds"});
   DaemonConfig c;
   c.source = file;
   if (root.has("rate_hz")) {

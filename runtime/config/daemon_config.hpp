@@ -1,5 +1,8 @@
 // helixd's settings (config/helixd.yaml), loaded and checked once at start: either the whole
 // file is valid, or an InputError names the file, the line and the key of the first problem.
+// The file gives every setting (a missing key is refused: a file cut short never runs on
+// defaults), no key twice and no unknown key; the defaults below are for code that builds a
+// DaemonConfig itself (tests).
 #pragma once
 
 #include <cstdint>

@@ -120,7 +120,7 @@ JointDescription read_joint(const YamlField& j) {
 }  // namespace
 
 RobotDescription load_robot_model(const std::string& file) {
-  const YamlField root = YamlField::load_file(file);
+  const YamlField root = YamlField::load_file(file, kMaxModelFileBytes, "a robot model");
   root.expect_only_keys({"name", "home", "joints", "tools", "default_tool"});
   RobotDescription robot;
   robot.source = file;
@@ -129,6 +129,10 @@ RobotDescription load_robot_model(const std::string& file) {
 
   const YamlField joints = root["joints"];
   if (joints.size() == 0) joints.fail("needs at least one joint");
+  if (joints.size() > kMaxModelJoints) {
+    joints.fail("has " + std::to_string(joints.size()) + " joints; a model may have at most " +
+                std::to_string(kMaxModelJoints));
+  }
   int with_acceleration = 0;
   int with_origin = 0;
   for (size_t i = 0; i < joints.size(); ++i) {
@@ -136,6 +140,12 @@ RobotDescription load_robot_model(const std::string& file) {
     JointDescription joint = read_joint(j);
     if (joint.a_max_rad_s2 > 0.0) ++with_acceleration;  // optional, but all-or-nothing
     if (joint.origin_home) ++with_origin;
+    for (size_t k = 0; k < robot.joints.size(); ++k) {
+      if (robot.joints[k].name == joint.name) {
+        j["name"].fail("duplicate joint name '" + joint.name + "' (also joints[" + std::to_string(k) + "] at line " +
+                       std::to_string(joints.at(k)["name"].line()) + ")");
+      }
+    }
     robot.joints.push_back(joint);
   }
   if (with_acceleration != 0 && with_acceleration != static_cast<int>(joints.size())) {

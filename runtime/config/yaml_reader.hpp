@@ -17,8 +17,17 @@ class YamlField {
   YamlField(YAML::Node node, std::string file, std::string path)
       : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
-  // Parses a whole file; syntax errors become InputError with the parser's line.
-  static YamlField load_file(const std::string& file);
+  // The largest file load_file takes unless told otherwise: every helix YAML file is a few KB.
+  static constexpr size_t kDefaultMaxBytes = 256 * 1024;
+
+  // Parses a whole file; syntax errors become InputError with the parser's line. Refused before
+  // parsing: a path that cannot be read (named: missing, a directory, ...), a file larger than
+  // max_bytes (`what` names it in the message, "a robot model"), flow collections nested
+  // deeper than kMaxFlowDepth. Refused after: a key given twice in one mapping (both lines
+  // named: YAML's "first wins" would silently ignore the second), more than one document.
+  static YamlField load_file(const std::string& file, size_t max_bytes = kDefaultMaxBytes,
+                             const std::string& what = "a YAML file");
+  static constexpr int kMaxFlowDepth = 64;
 
   const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }
@@ -46,6 +55,7 @@ class YamlField {
 
  private:
   std::string child_path(const std::string& key) const;
+  std::string key_text(const YAML::Node& key) const;  // a scalar key, else InputError
 
   YAML::Node node_;
   std::string file_;

@@ -133,6 +133,65 @@ TEST_F(CalibCli, Pa1RefusesToOverwriteTheReference) {
   EXPECT_EQ(slurp(ref), "reference");
 }
 
+TEST_F(CalibCli, Pa1OutNeverReplacesAnInputFile) {
+  copy_set("pa1-debug-a");
+  const fs::path input = dir_ / "data" / "pa1-debug-a-calreadings.txt";
+  const std::string before = slurp(input);
+  const CliRun r = run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-a --out '" +
+                       input.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("is the input file"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(input), before);
+  // The same file under another name (a hard link) is the same input.
+  fs::create_hard_link(input, dir_ / "out" / "alias.txt");
+  const CliRun alias = run("calib pa1 --data '" + (dir_ / "data").string() + "' --name pa1-debug-a --out alias.txt");
+  EXPECT_EQ(alias.status, 2) << alias.err;
+  EXPECT_EQ(slurp(input), before);
+}
+
+TEST_F(CalibCli, Pa1OutNeverReplacesASymbolicLink) {
+  const fs::path target = dir_ / "target.txt";
+  std::ofstream(target) << "kept";
+  fs::create_symlink(target, dir_ / "out" / "link.txt");
+  const CliRun r = run("calib pa1 --data '" + kPa1 + "' --name pa1-debug-a --out link.txt");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("link.txt: is a symbolic link; not replaced"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "out" / "link.txt"));
+  EXPECT_EQ(slurp(target), "kept");
+}
+
+TEST_F(CalibCli, Pa1OutKeepsTheModeOfTheFileItReplaces) {
+  const fs::path out = dir_ / "out" / "private.txt";
+  std::ofstream(out) << "old";
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write);  // 0600
+  const CliRun r = run("calib pa1 --data '" + kPa1 + "' --name pa1-debug-a --out private.txt");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(out), "old");
+  EXPECT_EQ(fs::status(out).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+}
+
+// Coordinates of 1e155: an all-zero rotation (svd) or NaN (eigen) had been printed with exit 0.
+TEST_F(CalibCli, RegisterOnHugeCoordinatesPrintsARigidFrameOrRefuses) {
+  std::ofstream(dir_ / "from.txt") << "0 0 0\n1e155 0 0\n0 1e155 0\n0 0 1e155\n";
+  std::ofstream(dir_ / "to.txt") << "0 0 0\n0 1e155 0\n-1e155 0 0\n0 0 1e155\n";  // 90 deg about z
+  for (const char* method : {"svd", "quaternion", "eigen"}) {
+    const CliRun r = run("calib register --from '" + (dir_ / "from.txt").string() + "' --to '" +
+                         (dir_ / "to.txt").string() + "' --method " + method);
+    ASSERT_EQ(r.status, 0) << method << ": " << r.err;
+    EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "0.000000000 -1.000000000 0.000000000 0.000000000")
+        << method << "\n" << r.out;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  }
+  // The sums of the means overflow: refused, nothing printed.
+  std::ofstream(dir_ / "max.txt") << "1.7e308 1.7e308 1.7e308\n1.7e308 1e308 1.7e308\n1e308 1.7e308 1.7e308\n"
+                                     "1.7e308 1.7e308 1e308\n";
+  const CliRun r = run("calib register --from '" + (dir_ / "max.txt").string() + "' --to '" +
+                       (dir_ / "max.txt").string() + "' --method eigen");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.err.find("coordinates too large to compute with"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST_F(CalibCli, HandEyePrintsXThenResiduals) {
   const CliRun r = run("calib handeye --robot '" + kHandEye + "/robot_poses.txt' --camera '" + kHandEye +
                        "/camera_poses.txt'");

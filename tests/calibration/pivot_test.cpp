@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace helix::calibration {
@@ -22,6 +23,33 @@ TEST(Pivot, RecoversTipAndPost) {
   EXPECT_LT((r.b_tip - b_tip).norm(), 1e-9);
   EXPECT_LT((r.b_post - b_post).norm(), 1e-9);
   EXPECT_LT(r.rms_residual, 1e-9);
+}
+
+// Positions of 1e155: a plain sum of squares of the residual overflowed to inf.
+TEST(Pivot, HugePositionsGiveAFiniteSolutionAndResidual) {
+  std::mt19937_64 rng(98);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Vec3 b_tip = Vec3(10.0, -20.0, 150.0) * 1e155;
+  const Vec3 b_post = Vec3(200.0, 180.0, 210.0) * 1e155;
+  std::vector<Mat4> frames;
+  for (int k = 0; k < 12; ++k) {
+    const Mat3 R = exp3(0.5 * Vec3(normal(rng), normal(rng), normal(rng)));
+    frames.push_back(make_transform(R, b_post - R * b_tip));
+  }
+  const PivotResult r = pivot_calibration(frames);
+  EXPECT_LT((r.b_tip - b_tip).norm(), 1e-9 * b_tip.norm());
+  EXPECT_LT((r.b_post - b_post).norm(), 1e-9 * b_post.norm());
+  EXPECT_TRUE(std::isfinite(r.rms_residual));
+  EXPECT_LT(r.rms_residual, 1e-9 * b_post.norm());
+}
+
+TEST(Pivot, PositionsTooLargeToComputeWithAreRefused) {
+  std::vector<Mat4> frames;
+  for (int k = 0; k < 4; ++k) {
+    const Mat3 R = exp3(Vec3(0.3 * k, 0.2, -0.1 * k));
+    frames.push_back(make_transform(R, Vec3(1.7e308, -1.7e308, 1.7e308)));
+  }
+  EXPECT_THROW(pivot_calibration(frames), InputError);
 }
 
 TEST(Pivot, FromMarkersMatchesPoses) {

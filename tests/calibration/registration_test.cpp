@@ -117,6 +117,44 @@ TEST(Registration, DegenerateInputsSayWhich) {
   expect_error(same, P.leftCols(4), "source points all coincide");
 }
 
+// Coordinates of 1e155 square to 1e310 in H and M_i: unscaled, the SVD returned an all-zero
+// "rotation" and the eigen method NaN, both printed as a result.
+TEST(Registration, HugeCoordinatesRegisterToARigidFrame) {
+  std::mt19937_64 rng(11);
+  for (const double size : {1e155, 1e300}) {
+    const Mat4 F_unit = random_motion(rng);
+    const Points from = random_points(rng, 6) * size;
+    Mat4 F_true = F_unit;
+    F_true.topRightCorner<3, 1>() *= size;
+    const Points to = apply(F_true, from);
+    for (RegistrationMethod m : kMethods) {
+      const Registration r = register_points(from, to, m);
+      EXPECT_TRUE(is_rigid_transform(r.F, 1e-12)) << to_string(m) << " size " << size << "\n" << r.F;
+      EXPECT_LT((r.F.topLeftCorner<3, 3>() - F_true.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-9)
+          << to_string(m) << " size " << size;
+      EXPECT_LT((r.F.topRightCorner<3, 1>() - F_true.topRightCorner<3, 1>()).norm(), 1e-9 * size * 100.0);
+      EXPECT_TRUE(std::isfinite(r.rms_residual)) << to_string(m);
+      EXPECT_LT(r.rms_residual, 1e-9 * size * 100.0) << to_string(m);
+    }
+  }
+}
+
+// Near the largest double the means overflow: an error, never a NaN frame.
+TEST(Registration, CoordinatesTooLargeToComputeWithAreRefused) {
+  Points from(3, 4);  // the sums of the means overflow to inf
+  from << 1.7e308, 1.7e308, 1.0e308, 1.7e308, 1.7e308, 1.0e308, 1.7e308, 1.7e308, 1.7e308, 1.7e308, 1.7e308, 1.0e308;
+  for (RegistrationMethod m : kMethods) {
+    try {
+      register_points(from, from, m, {"big.txt", 0, "points"});
+      ADD_FAILURE() << to_string(m) << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("big.txt: 'points': coordinates too large to compute with"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Registration, MethodNames) {
   EXPECT_EQ(parse_registration_method("svd"), RegistrationMethod::kSvd);
   EXPECT_EQ(parse_registration_method("quaternion"), RegistrationMethod::kQuaternion);

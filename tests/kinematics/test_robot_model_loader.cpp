@@ -91,12 +91,70 @@ TEST_F(BadModel, UnknownJointKey) {
   expect_error(line, "joints[6].velocty_limit", "unknown key");
 }
 
-TEST(RobotModel, MissingFile) {
-  try {
-    config::load_robot_model("/nonexistent/robot.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+TEST_F(BadModel, DuplicateKeyNamesBothLines) {
+  const int first = write_variant("default_tool: flange", "default_tool: hand\ndefault_tool: flange");
+  expect_error(first + 1, "default_tool", "duplicate key (first given at line " + std::to_string(first) + ")");
+}
+
+TEST_F(BadModel, DuplicateKeyInsideAJoint) {
+  const int line = write_variant("{name: A3, omega: [0, 0, 1],", "{name: A3, omega: [0, 0, 1], omega: [0, 0, 1],");
+  expect_error(line, "joints[2].omega", "duplicate key (first given at line " + std::to_string(line) + ")");
+}
+
+TEST_F(BadModel, DuplicateToolNamesBothLines) {
+  const int first = write_variant("  hand: {rpy_deg: [0, 0, 45]}", "  hand: {rpy_deg: [0, 0, 45]}\n  hand: {}");
+  expect_error(first + 1, "tools.hand", "duplicate key (first given at line " + std::to_string(first) + ")");
+}
+
+TEST_F(BadModel, DuplicateJointNameNamesBothLines) {
+  const int line = write_variant("{name: A6,", "{name: A2,");
+  // A2 is joints[1], four lines above A6 in config/panda.yaml.
+  expect_error(line, "joints[5].name", "duplicate joint name 'A2' (also joints[1] at line " + std::to_string(line - 4) + ")");
+}
+
+TEST_F(BadModel, TooManyJointsIsRefusedBeforeTheyAreRead) {
+  std::string joints;
+  for (size_t i = 0; i <= config::kMaxModelJoints; ++i) {
+    joints += "  - {name: J" + std::to_string(i) +
+              ", omega: [0, 0, 1], v: [0, 0, 0], position_limits_deg: [-1, 1], velocity_limit_deg_s: 1}\n";
+  }
+  const int line = write_variant("joints:\n", "joints:\n" + joints);
+  expect_error(line + 1, "joints", "a model may have at most 64");
+}
+
+TEST_F(BadModel, OversizedFileIsRefusedBeforeParsing) {
+  // 100k joints (about 10 MB): refused by its size; parsing it had taken 1.2 GB.
+  std::string joints;
+  joints.reserve(11 << 20);
+  for (int i = 0; i < 100000; ++i) {
+    joints += "  - {name: J" + std::to_string(i) +
+              ", omega: [0, 0, 1], v: [0, 0, 0], position_limits_deg: [-1, 1], velocity_limit_deg_s: 1}\n";
+  }
+  write_variant("joints:\n", "joints:\n" + joints);
+  const InputError e = load_error();
+  EXPECT_EQ(e.file(), path());
+  EXPECT_NE(std::string(e.what()).find("a robot model may have at most 262144"), std::string::npos) << e.what();
+}
+
+TEST_F(BadModel, DeeplyNestedFlowListsAreRefusedBeforeParsing) {
+  const int line = write_variant("tools:\n", "extra: " + std::string(100000, '[') + "\ntools:\n");
+  const InputError e = load_error();
+  EXPECT_EQ(e.line(), line) << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 64"), std::string::npos) << e.what();
+}
+
+TEST(RobotModel, MissingFileAndDirectoryAreNamed) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"/nonexistent/robot.yaml", "/nonexistent/robot.yaml: no such file"},
+      {HELIX_SOURCE_DIR "/config", HELIX_SOURCE_DIR "/config: is a directory, not a file"},
+  };
+  for (const auto& [file, message] : cases) {
+    try {
+      config::load_robot_model(file);
+      ADD_FAILURE() << file << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
   }
 }
 

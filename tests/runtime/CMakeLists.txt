@@ -16,6 +16,9 @@ helix_add_test(runtime_core_test
   LIBS helix::runtime)
 helix_add_test(controller_test SOURCES controller_test.cpp script_test.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)
+# The logs when writes fail, rotation, atomic --sim-time logs (helixd as a process too).
+helix_add_test(log_file_test SOURCES log_file_test.cpp LIBS helix::runtime)
+add_dependencies(log_file_test helixd)
 if(TARGET bench_loop)
   add_test(NAME bench_loop_smoke COMMAND bench_loop --seconds 2)
 endif()

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 
 #include "helix/input_error.hpp"
@@ -19,9 +21,49 @@ std::string write_config(const std::string& name, const std::string& text) {
   return dir.write(name, text);
 }
 
-// A minimal valid file; `extra` lines are appended.
-std::string config_text(const std::string& extra) {
-  return "rate_hz: 1000\nrobot_model: " + kSource + "/config/panda.yaml\n" + extra;
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped config/helixd.yaml (every setting given), its robot model path made absolute.
+std::string shipped_text() {
+  std::string text = read_text(kSource + "/config/helixd.yaml");
+  const std::string model = "robot_model: panda.yaml";
+  text.replace(text.find(model), model.size(), "robot_model: " + kSource + "/config/panda.yaml");
+  return text;
+}
+
+// The shipped text with the first line that starts (after its indentation) with `key:` replaced
+// by `replacement` (same indentation), or removed when replacement is empty.
+std::string with_line(const std::string& key, const std::string& replacement, std::string text = shipped_text()) {
+  size_t pos = 0;
+  while (pos < text.size()) {
+    const size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos);
+    const size_t indent = line.find_first_not_of(' ');
+    if (indent != std::string::npos && line.compare(indent, key.size() + 1, key + ":") == 0) {
+      const std::string updated = replacement.empty() ? "" : line.substr(0, indent) + replacement + "\n";
+      text.replace(pos, end - pos + 1, updated);
+      return text;
+    }
+    pos = end + 1;
+  }
+  ADD_FAILURE() << "no line '" << key << ":' in the shipped helixd.yaml";
+  return text;
+}
+
+// 1-based line of the first line starting (after indentation) with `key:`.
+int line_of(const std::string& text, const std::string& key) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const size_t indent = line.find_first_not_of(' ');
+    if (indent != std::string::npos && line.compare(indent, key.size() + 1, key + ":") == 0) return n;
+  }
+  return 0;
 }
 
 // Loads and returns the error (fails the test when the file loads).
@@ -54,20 +96,27 @@ TEST(DaemonConfig, ShippedFileLoads) {
 }
 
 TEST(DaemonConfig, FciModelHasAccelerationLimits) {
-  const DaemonConfig c = load_daemon_config(write_config("fci.yaml", "robot_model: " + kSource + "/config/panda-fci.yaml\n"));
+  // An external backend needs no simulated_arm section; the (unused) start pose is then mid-range.
+  std::string text = with_line("robot_model", "robot_model: " + kSource + "/config/panda-fci.yaml");
+  text = with_line("backend", "backend: external", text);
+  text = with_line("simulated_arm", "", text);
+  text = with_line("lag_time_constant_s", "", text);
+  text = with_line("initial_q_deg", "", text);
+  const DaemonConfig c = load_daemon_config(write_config("fci.yaml", text));
   ASSERT_TRUE(c.robot.has_acceleration_limits);
+  EXPECT_EQ(c.backend, BackendKind::kExternal);
   EXPECT_EQ(c.robot.joints[1].a_max_rad_s2, 7.5);
   EXPECT_EQ(c.robot.joints[0].v_max_rad_s, 2.175);
   EXPECT_EQ(c.robot.joints[6].v_max_rad_s, 2.61);
   EXPECT_EQ(c.robot.joints[3].q_min_rad, -3.0718);
   EXPECT_EQ(c.robot.joints[5].q_max_rad, 3.7525);
-  // No initial pose given: mid-range.
   EXPECT_NEAR(c.sim_initial_q_rad[3], 0.5 * (-3.0718 - 0.0698), 1e-15);
 }
 
 TEST(DaemonConfig, UnknownKeyNamesItsLine) {
-  const InputError e = load_error("unknown.yaml", config_text("status_rate_hz: 50\nratehz: 500\n"));
-  EXPECT_EQ(e.line(), 4);
+  const std::string text = with_line("status_rate_hz", "status_rate_hz: 50\nratehz: 500");
+  const InputError e = load_error("unknown.yaml", text);
+  EXPECT_EQ(e.line(), line_of(text, "ratehz"));
   EXPECT_EQ(e.field(), "ratehz");
   EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
 }
@@ -75,42 +124,82 @@ TEST(DaemonConfig, UnknownKeyNamesItsLine) {
 TEST(DaemonConfig, BadValuesNameLineAndKey) {
   struct Case {
     const char* name;
-    std::string text;
-    int line;
+    const char* key;          // the line replaced
+    std::string replacement;  // its new text
     const char* field;
     const char* problem;
   };
   const Case cases[] = {
-      {"rate.yaml", "rate_hz: -5\nrobot_model: " + kSource + "/config/panda.yaml\n", 1, "rate_hz", "positive"},
-      {"rate_text.yaml", "rate_hz: fast\nrobot_model: " + kSource + "/config/panda.yaml\n", 1, "rate_hz", "number"},
-      {"backend.yaml", config_text("backend: hardware\n"), 3, "backend", "simulated or external"},
-      {"fraction.yaml", config_text("limits:\n  velocity_fraction: 1.5\n"), 4, "limits.velocity_fraction", "(0, 1]"},
-      {"margin.yaml", config_text("limits:\n  position_margin_deg: 200\n"), 4, "limits.position_margin_deg", "no room"},
-      {"initial.yaml", config_text("simulated_arm:\n  initial_q_deg: [0, 0, 0]\n"), 4, "simulated_arm.initial_q_deg", "expected 7 numbers"},
-      {"initial_range.yaml", config_text("simulated_arm:\n  initial_q_deg: [0, 0, 0, 0, 0, 90, 0]\n"), 4,
-       "simulated_arm.initial_q_deg[3]", "outside the position limits"},
-      {"tool.yaml", config_text("tool: gripper\n"), 3, "tool", "no tool named 'gripper'"},
-      {"overruns.yaml", config_text("watchdog:\n  max_consecutive_overruns: 0\n"), 4, "watchdog.max_consecutive_overruns", "positive integer"},
-      {"nested.yaml", config_text("motion:\n  settle_time_s: 1\n"), 4, "motion.settle_time_s", "unknown key"},
-      {"domain.yaml", config_text("dds:\n  domain_id: 300\n"), 4, "dds.domain_id", "0..232"},
-      {"status.yaml", config_text("status_rate_hz: 5000\n"), 3, "status_rate_hz", "cannot exceed rate_hz"},
-      {"spin.yaml", config_text("spin_margin_us: 600\n"), 3, "spin_margin_us", "must be in 0..500 us"},
-      {"spin_negative.yaml", config_text("spin_margin_us: -1\n"), 3, "spin_margin_us", "must be in 0..500 us"},
-      {"spin_text.yaml", config_text("spin_margin_us: soon\n"), 3, "spin_margin_us", "number"},
-      {"model.yaml", "robot_model: no_such_robot.yaml\n", 1, "robot_model", "no such file"},
-      {"nomodel.yaml", "rate_hz: 1000\n", 1, "robot_model", "missing key"},
+      {"rate.yaml", "rate_hz", "rate_hz: -5", "rate_hz", "positive"},
+      {"rate_text.yaml", "rate_hz", "rate_hz: fast", "rate_hz", "number"},
+      {"backend.yaml", "backend", "backend: hardware", "backend", "simulated or external"},
+      {"fraction.yaml", "velocity_fraction", "velocity_fraction: 1.5", "limits.velocity_fraction", "(0, 1]"},
+      {"margin.yaml", "position_margin_deg", "position_margin_deg: 200", "limits.position_margin_deg", "no room"},
+      {"initial.yaml", "initial_q_deg", "initial_q_deg: [0, 0, 0]", "simulated_arm.initial_q_deg", "expected 7 numbers"},
+      {"initial_range.yaml", "initial_q_deg", "initial_q_deg: [0, 0, 0, 0, 0, 90, 0]", "simulated_arm.initial_q_deg[3]",
+       "outside the position limits"},
+      {"tool.yaml", "tool", "tool: gripper", "tool", "no tool named 'gripper'"},
+      {"overruns.yaml", "max_consecutive_overruns", "max_consecutive_overruns: 0", "watchdog.max_consecutive_overruns",
+       "positive integer"},
+      {"nested.yaml", "settle_timeout_s", "settle_timeout_s: 2\n  settle_time_s: 1", "motion.settle_time_s", "unknown key"},
+      {"domain.yaml", "domain_id", "domain_id: 300", "dds.domain_id", "0..232"},
+      {"status.yaml", "status_rate_hz", "status_rate_hz: 5000", "status_rate_hz", "cannot exceed rate_hz"},
+      {"spin.yaml", "spin_margin_us", "spin_margin_us: 600", "spin_margin_us", "must be in 0..500 us"},
+      {"spin_negative.yaml", "spin_margin_us", "spin_margin_us: -1", "spin_margin_us", "must be in 0..500 us"},
+      {"spin_text.yaml", "spin_margin_us", "spin_margin_us: soon", "spin_margin_us", "number"},
+      {"model.yaml", "robot_model", "robot_model: no_such_robot.yaml", "robot_model", "no such file"},
   };
   for (const Case& c : cases) {
-    const InputError e = load_error(c.name, c.text);
-    EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
+    const std::string text = with_line(c.key, c.replacement);
+    const InputError e = load_error(c.name, text);
+    const std::string last_key = std::string(c.field).substr(std::string(c.field).rfind('.') + 1);
+    const std::string bare_key = last_key.substr(0, last_key.find('['));
+    EXPECT_EQ(e.line(), line_of(text, bare_key)) << c.name << ": " << e.what();
     EXPECT_EQ(e.field(), c.field) << c.name << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find(c.problem), std::string::npos) << c.name << ": " << e.what();
   }
 }
 
+// A file cut short anywhere before its last setting is refused, naming the first key it lacks;
+// it never starts on defaults.
+TEST(DaemonConfig, TruncatedFileIsRefusedAtEveryLine) {
+  const std::string text = shipped_text();
+  // Every cut at a line end from the first setting to before topic_prefix, the last one.
+  const size_t last = text.find("\n", text.find("topic_prefix:"));
+  int cuts = 0;
+  for (size_t end = text.find('\n', text.find("rate_hz:")); end < last; end = text.find('\n', end + 1)) {
+    const std::string cut = text.substr(0, end + 1);
+    const std::string file = write_config("truncated.yaml", cut);
+    try {
+      load_daemon_config(file);
+      ADD_FAILURE() << "loaded a file cut after " << cut.size() << " bytes:\n" << cut;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("may have been cut short"), std::string::npos) << e.what();
+    }
+    ++cuts;
+  }
+  EXPECT_GT(cuts, 30);
+  const InputError e = load_error("no_motion.yaml", with_line("ik_max_iterations", ""));
+  EXPECT_EQ(e.field(), "motion.ik_max_iterations");
+  EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+}
+
+TEST(DaemonConfig, DuplicateKeyNamesBothLines) {
+  const std::string text = with_line("velocity_fraction", "velocity_fraction: 1.0\n  acceleration_fraction: 0.5");
+  const InputError e = load_error("duplicate.yaml", text);
+  // The shipped acceleration_fraction comes after the inserted one.
+  const int first = line_of(text, "acceleration_fraction");
+  EXPECT_EQ(e.field(), "limits.acceleration_fraction");
+  EXPECT_EQ(e.line(), first + 2) << e.what();
+  EXPECT_NE(std::string(e.what()).find("duplicate key (first given at line " + std::to_string(first) + ")"),
+            std::string::npos)
+      << e.what();
+}
+
 TEST(DaemonConfig, SyntaxErrorNamesTheLine) {
-  const InputError e = load_error("syntax.yaml", config_text("limits:\n  velocity_fraction: [1\n"));
-  EXPECT_GE(e.line(), 4);
+  const std::string text = with_line("velocity_fraction", "velocity_fraction: [1");
+  const InputError e = load_error("syntax.yaml", text);
+  EXPECT_GE(e.line(), line_of(text, "velocity_fraction"));
   EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos);
 }
 

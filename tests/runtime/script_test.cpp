@@ -91,10 +91,16 @@ TEST(Helixd, DemoScriptCompletesEveryRequestWithAByteIdenticalLog) {
 
 TEST(Helixd, BadConfigIsRefusedWithFileLineAndKey) {
   const std::string file = temp_path("bad_helixd.yaml");
-  std::ofstream(file) << "rate_hz: 1000\nrobot_model: " << kSource << "/config/panda.yaml\nbackend: robot\n";
+  std::string text = read_file(kSource + "/config/helixd.yaml");
+  text.replace(text.find("robot_model: panda.yaml"), 23, "robot_model: " + kSource + "/config/panda.yaml");
+  const size_t backend = text.find("backend: simulated");
+  text.replace(backend, 18, "backend: robot");
+  std::ofstream(file) << text;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(backend), '\n'));
   EXPECT_EQ(run_helixd("--config " + file + " --sim-time --script " + kDemo + " --ticks 10"), 2);
   const std::string out = read_file(temp_path("helixd.out"));
-  EXPECT_NE(out.find(file + ":3: 'backend': expected simulated or external"), std::string::npos) << out;
+  EXPECT_NE(out.find(file + ":" + std::to_string(line) + ": 'backend': expected simulated or external"), std::string::npos)
+      << out;
 }
 
 TEST(Helixd, ScriptWithAFailedRequestExitsNonZero) {
@@ -119,6 +125,7 @@ TEST(CsvLog, SameSessionSameBytesInProcess) {
       options.max_ticks = 6000;
       options.observer = &log;
       run_daemon(config, clock, io, arm, stop, options);
+      log.commit();
     }
     logs[run] = read_file(file);
   }
@@ -153,7 +160,10 @@ TEST(AsyncCsvLog, WritesTheSameRowsAsCsvLog) {
       sync.on_tick(record_for(t));
       async.on_tick(record_for(t));
     }
+    sync.commit();
+    async.stop();
     EXPECT_EQ(async.dropped_records(), 0u);
+    EXPECT_EQ(async.written_records(), 1000u);
   }
   const std::string a = read_file(async_file);
   EXPECT_EQ(a, read_file(sync_file));

@@ -8,6 +8,8 @@ helix_add_test(test_plot_command
   LIBS EXPAT::EXPAT)
 add_dependencies(test_plot_command helix)
 # Runs the helix binary: `helix ik --batch` on good and bad lines.
+helix_add_test(test_exit_codes SOURCES test_exit_codes.cpp)
+add_dependencies(test_exit_codes helix helixd)
 helix_add_test(test_ik_command
   SOURCES test_ik_command.cpp)
 add_dependencies(test_ik_command helix)

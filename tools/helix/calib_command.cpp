@@ -9,6 +9,7 @@
 #include "helix/calibration/hand_eye.hpp"
 #include "helix/calibration/pa1.hpp"
 #include "helix/calibration/point_file.hpp"
+#include "helix/io/atomic_file.hpp"
 
 namespace helix::cli {
 namespace {
@@ -57,9 +58,10 @@ void run_pa1(const CalibOptions& o) {
   const Pa1Inputs inputs = read_pa1_inputs(o.data, o.name);
   const Pa1Result r = calibration::run_pa1(inputs, fs::path(out_path).filename().string(), method);
   const bool has_reference = fs::exists(reference_path);
-  if (has_reference && fs::exists(out_path) && fs::equivalent(out_path, reference_path)) {
-    throw InputError(out_path, 0, "--out", "is the reference output1 in --data; refusing to overwrite it");
-  }
+  io::refuse_to_replace_inputs(out_path,
+                               {inputs.calbody_path, inputs.calreadings_path, inputs.empivot_path,
+                                inputs.optpivot_path, reference_path},
+                               "--out");
   Output1 reference;
   if (has_reference) reference = read_output1(reference_path);
   write_output1(out_path, r.output);
@@ -152,7 +154,7 @@ void register_calib_command(CLI::App& app) {
       "compares with DIR/NAME-output1.txt when it exists (RMS of C, |post - post_ref|/sqrt(3))");
   pa1->add_option("--data", o->data, "directory holding the PA1 files")->required();
   pa1->add_option("--name", o->name, "data set name, e.g. pa1-debug-a")->required();
-  pa1->add_option("--out", o->out, "output file (default: ./NAME-output1.txt); written atomically");
+  pa1->add_option("--out", o->out, "output file (default: ./NAME-output1.txt); written atomically, never over a symbolic link or an input file, an existing file keeps its permissions");
   add_method(*pa1, *o);
   pa1->callback([o] { run_pa1(*o); });
 

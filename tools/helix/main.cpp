@@ -1,9 +1,8 @@
 // helix: the offline tool (kinematics, IK, calibration, plots) on the same math core as helixd.
 #include <CLI/CLI.hpp>
-#include <iostream>
 
 #include "commands.hpp"
-#include "helix/input_error.hpp"
+#include "common/cli_exit.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"helix: kinematics, inverse kinematics, calibration and plots for serial arms"};
@@ -13,16 +12,6 @@ int main(int argc, char** argv) {
   helix::cli::register_ik_command(app);
   helix::cli::register_calib_command(app);
   helix::cli::register_plot_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const helix::InputError& e) {
-    std::cerr << "helix: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "helix: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  // Every subcommand does its work in its callback, during the parse.
+  return helix::cli::run_command_line(app, argc, argv, "helix", [] { return helix::cli::kExitDone; });
 }

@@ -1,14 +1,14 @@
 // `helix reach`: the chapter 3 tool-tip controllers on the command line, with an optional
 // per-iteration trace CSV for the plots.
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <numbers>
+#include <sstream>
 #include <vector>
 
 #include "cli_common.hpp"
+#include "common/cli_exit.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
@@ -30,13 +30,12 @@ struct ReachOptions {
 // The trace CSV (the plots read it; keep the columns stable):
 //   iteration,q1..qN,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change,
 //   wall1_distance,...   (iteration 0 = the start)
-// Written to a temporary file in the same directory, then renamed: no half-written file.
+// Written atomically (helix/io/atomic_file.hpp): no half-written file, never over a symbolic
+// link, a replaced file keeps its permissions.
 template <typename Row>
 void write_trace(const std::string& file, const std::vector<Row>& rows, int count, int joints, int walls) {
-  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file, 0, "--trace", "cannot write " + tmp);
     out << "iteration";
     for (int i = 1; i <= joints; ++i) out << ",q" << i;
     out << ",tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change";
@@ -52,16 +51,8 @@ void write_trace(const std::string& file, const std::vector<Row>& rows, int coun
       for (int k = 0; k < walls; ++k) out << "," << format_number(row.wall_distance[static_cast<size_t>(k)]);
       out << "\n";
     }
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(file, 0, "--trace", "write failed");
-    }
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(file, 0, "--trace", "cannot rename " + tmp + " to " + file);
-  }
+  io::write_file_atomically(file, out.str());
 }
 
 template <int N>
@@ -137,7 +128,7 @@ void register_reach_command(CLI::App& app) {
       constexpr int N = std::decay_t<decltype(model)>::kJoints;
       converged = run_reach<N>(*o, model);
     });
-    if (!converged) throw CLI::RuntimeError(3);
+    if (!converged) throw CLI::RuntimeError(kExitFailed);  // ran, but did not reach the goal
   });
 }
 

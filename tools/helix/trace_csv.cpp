@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "helix/input_error.hpp"
+#include "helix/io/input_file.hpp"
 
 namespace helix::cli {
 namespace {
@@ -26,6 +27,7 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 Trace read_trace_csv(const std::string& file) {
+  io::require_readable_file(file, "--trace");
   std::ifstream in(file);
   if (!in) throw InputError(file, 0, "", "cannot open trace file");
   std::string line;

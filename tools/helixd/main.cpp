@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "backend/simulated_arm.hpp"
+#include "common/cli_exit.hpp"
 #include "clock/clock.hpp"
 #include "config/daemon_config.hpp"
 #include "controller/request_validation.hpp"
@@ -50,7 +51,16 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
   options.max_ticks = ticks;
   options.observer = log.get();
   const int status = run_daemon(config, clock, io, arm, g_stop, options);
-  log.reset();  // flush
+  // The log appears whole or not at all: written beside its path, renamed into place here.
+  bool log_failed = false;
+  if (log) {
+    try {
+      log->commit();
+    } catch (const helix::InputError& e) {
+      std::fprintf(stderr, "helixd: log %s\n", e.what());
+      log_failed = true;
+    }
+  }
 
   int unfinished = 0;
   for (const ScriptEntry& e : io.entries()) {
@@ -71,10 +81,11 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
     std::printf("helixd: %d of %zu requests did not complete\n", unfinished, io.entries().size());
     return 3;
   }
+  if (log_failed) return helix::cli::kExitFailed;
   return status;
 }
 
-int run_real_time(const helix::config::DaemonConfig& config, const std::string& log_file) {
+int run_real_time(const helix::config::DaemonConfig& config, const std::string& log_file, uint64_t log_max_bytes) {
   using namespace helix::runtime;
 #ifdef HELIX_HAVE_DDS
   helix::dds::DdsSettings settings;
@@ -99,7 +110,8 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
   // The loop hands each tick's row to the logging thread; it never writes the file itself.
   std::unique_ptr<AsyncCsvLog> log;
   if (!log_file.empty()) {
-    log = std::make_unique<AsyncCsvLog>(log_file, config.joint_count());
+    log = std::make_unique<AsyncCsvLog>(log_file, config.joint_count(), log_max_bytes);
+    log->set_on_fault([](const std::string& what) { std::fprintf(stderr, "helixd: log %s\n", what.c_str()); });
     log->start();
     options.observer = log.get();
   }
@@ -107,11 +119,22 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
                config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
                settings.domain_id, settings.topic_prefix.c_str());
   const int status = run_daemon(config, clock, io, *backend, g_stop, options);
+  bool log_failed = false;
   if (log) {
-    const uint64_t dropped = log->dropped_records();
-    log.reset();  // the logging thread writes what is queued
-    std::fprintf(stderr, "helixd: log %s: %llu rows dropped (logging queue full)\n", log_file.c_str(),
-                 static_cast<unsigned long long>(dropped));
+    log->stop();  // the logging thread writes what is queued
+    std::fprintf(stderr, "helixd: log %s: %llu rows written, %llu rows dropped (logging queue full)", log_file.c_str(),
+                 static_cast<unsigned long long>(log->written_records()),
+                 static_cast<unsigned long long>(log->queue_dropped()));
+    if (log->rotations() > 0) {
+      std::fprintf(stderr, ", rotated %llu times (the previous file is %s.1)",
+                   static_cast<unsigned long long>(log->rotations()), log_file.c_str());
+    }
+    std::fprintf(stderr, "\n");
+    if (log->faulted()) {
+      std::fprintf(stderr, "helixd: log %s\n", log->fault_description().c_str());
+      log_failed = true;
+    }
+    log.reset();
   }
   const LoopStatistics stats = counters.statistics();
   std::fprintf(stderr,
@@ -121,11 +144,13 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
                static_cast<unsigned long long>(counters.compute_overruns),
                static_cast<unsigned long long>(counters.late_wake_overruns), stats.wakeup_latency_p50_us,
                stats.wakeup_latency_p99_us, stats.wakeup_latency_max_us, stats.compute_p99_us, stats.compute_max_us);
-  std::fprintf(stderr, "helixd: stopped%s\n", status != 0 ? " (in fault)" : "");
-  return status;
+  std::fprintf(stderr, "helixd: stopped%s%s\n", status != 0 ? " (in fault)" : "",
+               log_failed ? " (the log is incomplete)" : "");
+  return status != 0 || !log_failed ? status : helix::cli::kExitFailed;
 #else
   (void)config;
   (void)log_file;
+  (void)log_max_bytes;
   std::fprintf(stderr, "helixd: built without DDS: only --sim-time runs are possible\n");
   return 2;
 #endif
@@ -140,31 +165,31 @@ int main(int argc, char** argv) {
   std::string script_file;
   std::string log_file;
   uint64_t ticks = 0;
+  double log_max_mb = static_cast<double>(helix::runtime::AsyncCsvLog::kDefaultMaxFileBytes >> 20);
   app.add_option("--config", config_file, "daemon settings (YAML)")->capture_default_str();
   app.add_flag("--sim-time", sim_time, "run a script on simulated time, headless and deterministic");
   app.add_option("--script", script_file, "--sim-time: the YAML list of requests");
   app.add_option("--ticks", ticks, "--sim-time: number of ticks to run");
-  app.add_option("--log", log_file, "per-tick CSV log (steady clock: written by a logging thread)");
-  try {
-    app.parse(argc, argv);
+  app.add_option("--log", log_file,
+                 "per-tick CSV log (--sim-time: written atomically at the end; steady clock: by a logging thread, "
+                 "whole rows, rotated by size)");
+  app.add_option("--log-max-mb", log_max_mb,
+                 "steady clock: rotate the log beyond this size to FILE.1 (one previous file kept); 0: never")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  return helix::cli::run_command_line(app, argc, argv, "helixd", [&] {
     if (sim_time && (script_file.empty() || ticks == 0)) {
       throw CLI::ValidationError("--sim-time", "needs --script FILE and --ticks N");
     }
     if (!sim_time && (!script_file.empty() || ticks != 0)) {
       throw CLI::ValidationError("--script/--ticks", "only with --sim-time");
     }
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
     const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
     install_signal_handlers();
-    return sim_time ? run_sim_time(config, script_file, ticks, log_file) : run_real_time(config, log_file);
-  } catch (const helix::InputError& e) {
-    std::cerr << "helixd: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "helixd: error: " << e.what() << "\n";
-    return 1;
-  }
+    // A file size limit (ulimit -f) must fail the log's writes (EFBIG: counted, reported), not
+    // kill the daemon with SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
+    const auto log_max_bytes = static_cast<uint64_t>(log_max_mb * 1024.0 * 1024.0);
+    return sim_time ? run_sim_time(config, script_file, ticks, log_file) : run_real_time(config, log_file, log_max_bytes);
+  });
 }

@@ -17,7 +17,8 @@ struct PivotResult {
 };
 
 // Throws InputError when there are fewer than 2 frames, a frame is not a rigid transform, or
-// the rotations do not span enough directions for a unique solution (all about one axis).
+// the rotations do not span enough directions for a unique solution (all about one axis), or
+// the solution is not finite.
 PivotResult pivot_calibration(const std::vector<Mat4>& frames, const ErrorContext& where = {});
 
 // Algorithm 3: marker frames G_k (same markers in every frame). The tool frame is the first

@@ -31,7 +31,9 @@ struct Registration {
 
 // Throws InputError (field where.field) when the counts differ, there are fewer than 3
 // points, a coordinate is not finite, or either set is collinear (or coincident): in all
-// of these the rotation is not determined, and a frame would be silently wrong.
+// of these the rotation is not determined, and a frame would be silently wrong. Also when the
+// result is not a finite rigid transform (coordinates too large to compute with, near 1e308:
+// large ones, 1e155 say, are scaled and register correctly).
 Registration register_points(const Points& from, const Points& to,
                              RegistrationMethod method = RegistrationMethod::kSvd,
                              const ErrorContext& where = {});

@@ -11,7 +11,7 @@ namespace helix::calibration {
 
 class TextLines {
  public:
-  // Throws InputError(path) when the file cannot be opened.
+  // Throws InputError(path) when the file cannot be opened (saying why: missing, a directory, ...).
   explicit TextLines(std::string path);
 
   // The next line (trailing '\r' removed); throws InputError at the line after the last one,
