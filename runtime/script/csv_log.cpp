@@ -43,7 +43,7 @@ size_t CsvFormat::row(const TickRecord& r, char* out) const {
 }
 
 CsvLog::CsvLog(const std::string& file, int joint_count)
-    : format_(joint_count), file_(std::make_unique<io::AtomicFile>(file)) {
+    : format_(joint_count), path_(file), file_(std::make_unique<io::AtomicFile>(file)) {
   const std::string header = format_.header();
   std::memcpy(block_, header.data(), header.size());
   used_ = header.size();
@@ -54,7 +54,7 @@ CsvLog::~CsvLog() = default;
 void CsvLog::write_block() {
   // A failed write is remembered by the file and reported by commit(); later rows are counted
   // and dropped.
-  if (used_ > 0) file_->write(block_, used_);
+  if (used_ > 0 && file_) file_->write(block_, used_);
   used_ = 0;
 }
 
@@ -65,13 +65,16 @@ void CsvLog::on_tick(const TickRecord& record) {
 }
 
 void CsvLog::commit() {
+  if (!file_) throw InputError(path_, 0, "", "the log was already committed or has failed");
   write_block();
-  if (file_->error() != 0) {
-    throw InputError(file_->path(), 0, "",
-                     std::string("cannot write the log: ") + std::strerror(file_->error()) + " (" +
-                         std::to_string(rows_) + " rows; the file is not written)");
+  if (const int error = file_->error(); error != 0) {
+    file_.reset();  // removes the temporary now, not at destruction
+    throw InputError(path_, 0, "",
+                     std::string("cannot write the log: ") + std::strerror(error) + " (" + std::to_string(rows_) +
+                         " rows; the file is not written)");
   }
-  file_->commit();
+  std::unique_ptr<io::AtomicFile> file = std::move(file_);
+  file->commit();
 }
 
 }  // namespace helix::runtime

@@ -62,7 +62,8 @@ class CsvLog final : public TickObserver {
   void write_block();
 
   CsvFormat format_;
-  std::unique_ptr<io::AtomicFile> file_;
+  std::string path_;
+  std::unique_ptr<io::AtomicFile> file_;  // null once committed or failed
   uint64_t rows_ = 0;
   size_t used_ = 0;
   char block_[1 << 16];  // whole rows, written when the next might not fit

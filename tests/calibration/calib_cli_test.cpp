@@ -178,8 +178,15 @@ TEST_F(CalibCli, RegisterOnHugeCoordinatesPrintsARigidFrameOrRefuses) {
     const CliRun r = run("calib register --from '" + (dir_ / "from.txt").string() + "' --to '" +
                          (dir_ / "to.txt").string() + "' --method " + method);
     ASSERT_EQ(r.status, 0) << method << ": " << r.err;
-    EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "0.000000000 -1.000000000 0.000000000 0.000000000")
-        << method << "\n" << r.out;
+    // R = Rz(90 deg); the translation is 0 to the data's precision (1e155 x 1e-16).
+    std::istringstream rows(r.out);
+    const double rotation[3][3] = {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}};
+    for (const auto& expected : rotation) {
+      double v[4];
+      for (double& x : v) ASSERT_TRUE(rows >> x) << method << "\n" << r.out;
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(v[c], expected[c], 1e-9) << method << "\n" << r.out;
+      EXPECT_LT(std::abs(v[3]), 1e140) << method << "\n" << r.out;
+    }
     EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
   }
   // The sums of the means overflow: refused, nothing printed.

@@ -132,7 +132,8 @@ TEST(Registration, HugeCoordinatesRegisterToARigidFrame) {
       EXPECT_TRUE(is_rigid_transform(r.F, 1e-12)) << to_string(m) << " size " << size << "\n" << r.F;
       EXPECT_LT((r.F.topLeftCorner<3, 3>() - F_true.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-9)
           << to_string(m) << " size " << size;
-      EXPECT_LT((r.F.topRightCorner<3, 1>() - F_true.topRightCorner<3, 1>()).norm(), 1e-9 * size * 100.0);
+      // stableNorm: a plain norm of 1e302-sized entries overflows in the test itself.
+      EXPECT_LT((r.F.topRightCorner<3, 1>() - F_true.topRightCorner<3, 1>()).stableNorm(), 1e-9 * size * 100.0);
       EXPECT_TRUE(std::isfinite(r.rms_residual)) << to_string(m);
       EXPECT_LT(r.rms_residual, 1e-9 * size * 100.0) << to_string(m);
     }

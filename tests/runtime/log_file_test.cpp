@@ -172,7 +172,7 @@ TEST_F(FullTmpfs, ASimTimeLogThatDoesNotFitLeavesNoFile) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_TRUE(fs::is_empty(dir_));  // neither the log nor its temporary
+  for (const auto& entry : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << entry.path();
 }
 
 // ---- CsvLog (--sim-time): all or nothing ---------------------------------------------------
