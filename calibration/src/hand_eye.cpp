@@ -135,8 +135,11 @@ std::vector<Mat4> read_pose_file(const std::string& path) {
   std::vector<Mat4> poses;
   for (const NumberRow& row : read_number_rows(path, 7, "pose", "qw qx qy qz tx ty tz")) {
     const std::vector<double>& v = row.values;
-    const Eigen::Vector4d q(v[0], v[1], v[2], v[3]);
+    Eigen::Vector4d q(v[0], v[1], v[2], v[3]);
     if (q.norm() < 1e-6) throw InputError(path, row.line, "pose", "the quaternion is zero");
+    // Scaled before it is normalised: components of 1e155 would square to inf, and the
+    // "normalised" quaternion come out zero, an identity rotation nobody gave.
+    q /= q.cwiseAbs().maxCoeff();
     poses.push_back(make_transform(rotation_from_quaternion(q), Vec3(v[4], v[5], v[6])));
   }
   return poses;

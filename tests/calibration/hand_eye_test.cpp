@@ -180,5 +180,20 @@ TEST(HandEye, PoseFileErrorsNameTheLine) {
   std::remove(path.c_str());
 }
 
+// (1e155, 1e155, 0, 0) is a 90 deg turn about x; normalised without scaling it had squared to
+// inf and come out as the zero quaternion, read as the identity.
+TEST(HandEye, HugeQuaternionComponentsGiveTheirRotation) {
+  const std::string path = ::testing::TempDir() + "/helix_huge_quaternion.txt";
+  FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("1e155 1e155 0 0 1 2 3\n", f);
+  std::fclose(f);
+  const std::vector<Mat4> poses = read_pose_file(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(poses.size(), 1u);
+  Mat4 expected = make_transform(exp3(Vec3(std::numbers::pi / 2, 0, 0)), Vec3(1, 2, 3));
+  EXPECT_LT((poses[0] - expected).cwiseAbs().maxCoeff(), 1e-12) << poses[0];
+}
+
 }  // namespace
 }  // namespace helix::calibration
