@@ -7,9 +7,15 @@ set(HELIX_FUZZ_TARGETS
 
 function(helix_fuzz_target name)
   set(sources ${name}.cpp)
-  set(libs helix::config)
-  if(name STREQUAL "fuzz_script" OR name STREQUAL "fuzz_request_validation")
-    set(libs helix::runtime)
+  set(libs helix::config helix::planners)
+  # The script reader and the request validation need runtime/'s headers and script.cpp only,
+  # not the whole controller library (its two explicit instantiations are the slowest files
+  # to compile with the fuzzer's instrumentation).
+  if(name STREQUAL "fuzz_script")
+    list(APPEND sources ${PROJECT_SOURCE_DIR}/runtime/script/script.cpp)
+  endif()
+  if(name MATCHES "script|request_validation")
+    set(extra_includes ${PROJECT_SOURCE_DIR}/runtime)
   elseif(name MATCHES "pa1|pose_point")
     set(libs helix::calibration)
   elseif(name STREQUAL "fuzz_batch_lines")
@@ -28,7 +34,8 @@ function(helix_fuzz_target name)
       target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     endif()
     target_link_libraries(${target} PRIVATE ${libs} CLI11::CLI11)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools/helix)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools/helix
+                               ${extra_includes})
     target_compile_definitions(${target} PRIVATE
       HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
