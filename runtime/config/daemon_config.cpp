@@ -25,7 +25,10 @@ std::string resolve(const std::string& config_file, const std::string& path) {
 void require_keys(const YamlField& section, std::initializer_list<const char*> keys) {
   for (const char* key : keys) {
     if (!section.has(key)) {
-      throw InputError(section.file(), section.line(), section.path().empty() ? key : section.path() + "." + key,
+      // A missing top-level key has no line of its own (the file's first key would mislead);
+      // in a section, the section's.
+      const bool top = section.path().empty();
+      throw InputError(section.file(), top ? 0 : section.line(), top ? key : section.path() + "." + key,
                        "missing key (helixd.yaml gives every setting; a file without it may have been cut short)");
     }
     const YamlField f = section[key];
