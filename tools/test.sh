@@ -25,14 +25,14 @@ case "$mode" in
     ctest --test-dir build-asan --output-on-failure -j2 --timeout 1800
     ;;
   --tsan)
-    HELIX_BUILD_DIR=build-tsan HELIX_BUILD_TARGETS="dds_bridge_test dds_daemon_test runtime_core_test controller_test helixd helixctl helix-sim-driver" \
+    HELIX_BUILD_DIR=build-tsan HELIX_BUILD_TARGETS="dds_bridge_test dds_daemon_test runtime_core_test controller_test log_file_test helixd helixctl helix-sim-driver" \
       tools/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIX_SANITIZE_THREAD=ON \
       -DHELIX_BUILD_BENCHMARKS=OFF
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$sanitizers/tsan.supp"
-    # The DDS bridge and daemon-over-DDS tests, the loop (runtime_core_test) and the
-    # controller/script/log tests (controller_test).
+    # The DDS bridge and daemon-over-DDS tests, the loop (runtime_core_test), the controller
+    # and script tests with the logging thread (controller_test), the log files (log_file_test).
     ctest --test-dir build-tsan --output-on-failure -j2 --timeout 1800 \
-      -R '^(DdsControllerIo|DdsClient|DdsProfile|Conversions|PumpThread|DaemonWithDds|HelixdOverDds|Helixd|FixedRateLoop|SteadyClock|Script|AsyncCsvLog|CsvLog)\.'
+      -R '^(DdsControllerIo|DdsClient|DdsProfile|Conversions|PumpThread|DaemonWithDds|HelixdOverDds|Helixd|FixedRateLoop|SteadyClock|Script|AsyncCsvLog|CsvLog|RotatingLogFile|FullTmpfs|HelixdLog)\.'
     ;;
   *)
     echo "usage: tools/test.sh [--sanitize|--tsan]" >&2
