@@ -91,11 +91,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # One library per concept; dependencies flow kinematics <- planners <- runtime, kinematics <- calibration,
-# and io (file reading and atomic writing) <- calibration, config, runtime.
+# io (file reading and atomic writing) <- calibration, config, runtime; calibration and
+# config <- security <- runtime/dds.
 add_subdirectory(kinematics)
 add_subdirectory(io)
 add_subdirectory(planners)
 add_subdirectory(calibration)
+add_subdirectory(security)
 add_subdirectory(runtime)
 add_subdirectory(tools)
 

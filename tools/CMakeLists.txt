@@ -14,9 +14,14 @@ add_executable(helix
   helix/ik_command.cpp
   helix/calib_command.cpp
   helix/plot_command.cpp
+  helix/security_command.cpp
+  helix/traj_command.cpp
+  helix/traj_csv.cpp
   helix/trace_csv.cpp)
-target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config helix::cli_exit)
-target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml")
+target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config
+  helix::security helix::cli_exit)
+target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml"
+  HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
 # python3-matplotlib; a python3 earlier on PATH (pyenv) may not, hence the absolute path.
 set(HELIX_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib for helix plot")
@@ -36,9 +41,9 @@ endif()
 # helixd's DDS clients: helixctl and the simulated external arm driver.
 if(HELIX_BUILD_DAEMON)
   add_executable(helixctl helixctl/main.cpp)
-  target_link_libraries(helixctl PRIVATE helix::dds CLI11::CLI11 Eigen3::Eigen)
+  target_link_libraries(helixctl PRIVATE helix::dds helix::cli_exit Eigen3::Eigen)
   add_executable(helix-sim-driver helix-sim-driver/main.cpp)
-  target_link_libraries(helix-sim-driver PRIVATE helix::dds CLI11::CLI11)
+  target_link_libraries(helix-sim-driver PRIVATE helix::dds helix::cli_exit)
   if(HELIX_BUILD_BENCHMARKS)
     # A plain executable (not Google Benchmark): it measures a running daemon's stream.
     add_executable(bench_dds_latency bench/bench_dds_latency.cpp)

@@ -13,7 +13,7 @@
 
 namespace helix::io {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, FileAccess access) : path_(std::move(path)), access_(access) {
   struct stat st {};
   if (::lstat(path_.c_str(), &st) == 0) {
     if (S_ISLNK(st.st_mode)) {
@@ -69,10 +69,10 @@ void AtomicFile::commit() {
   if (fd_ < 0) throw InputError(path_, 0, "", "already written");
   if (error_ != 0) fail("cannot write", error_);
   if (::fsync(fd_) != 0) fail("cannot flush to disk", errno);
-  // mkstemp creates the file 0600: a new file gets the usual 0666 minus the umask, a replaced
-  // one keeps its own bits (a private 0600 file stays private).
-  mode_t mode = mode_;
-  if (!replaces_) {
+  // mkstemp creates the file 0600: an owner-only file stays so; a new shared file gets the usual
+  // 0666 minus the umask, a replaced one keeps its own bits (a private 0600 file stays private).
+  mode_t mode = access_ == FileAccess::kOwnerOnly ? mode_t{0600} : mode_;
+  if (access_ == FileAccess::kShared && !replaces_) {
     const mode_t mask = ::umask(0);
     ::umask(mask);
     mode = 0666 & ~mask;
@@ -98,8 +98,8 @@ void AtomicFile::commit() {
   }
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  AtomicFile file(path);
+void write_file_atomically(const std::string& path, const std::string& content, FileAccess access) {
+  AtomicFile file(path, access);
   file.write(content.data(), content.size());
   file.commit();
 }

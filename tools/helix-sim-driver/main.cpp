@@ -14,6 +14,7 @@
 #include <iostream>
 #include <vector>
 
+#include "common/cli_exit.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_arm_backend.hpp"
 #include "dds/dds_participant.hpp"
@@ -116,11 +117,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--duration", duration_s, "stop after this many seconds (0: run until SIGINT)")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> status = helix::cli::parse_command_line(app, argc, argv, "helix-sim-driver")) {
+    return *status;
+  }
   if (static_cast<int>(q0_deg.size()) != joints) {
     std::cerr << "helix-sim-driver: --q0-deg needs " << joints << " values, got "
               << q0_deg.size() << "\n";
-    return 2;
+    return helix::cli::kExitBadInput;
   }
   std::vector<double> q(static_cast<size_t>(joints));
   for (int i = 0; i < joints; ++i) q[i] = q0_deg[i] * M_PI / 180.0;
@@ -130,6 +133,6 @@ int main(int argc, char** argv) {
     return run(dds, joints, q, rate_hz, lag_s, duration_s);
   } catch (const helix::InputError& e) {
     std::cerr << "helix-sim-driver: " << e.what() << "\n";
-    return 2;
+    return helix::cli::kExitBadInput;
   }
 }

@@ -3,7 +3,8 @@
 // disk, then renamed over it, so a reader sees the old file or the complete new one.
 //
 // The destination is never a symbolic link (renaming would replace the link, not write where it
-// points: refused), never a directory, and a file it replaces keeps its permission bits.
+// points: refused), never a directory, and a shared file it replaces keeps its permission bits;
+// an owner-only file (a private key) is 0600 whatever it replaces.
 #pragma once
 
 #include <sys/types.h>
@@ -14,11 +15,16 @@
 
 namespace helix::io {
 
+// Who may read the file once written: kShared gives a replaced file's own bits, a new file 0666
+// less the umask; kOwnerOnly gives 0600 (private keys), which the file also has while it is
+// being written.
+enum class FileAccess { kShared, kOwnerOnly };
+
 class AtomicFile {
  public:
   // Checks the destination and creates "path.tmp-XXXXXX" beside it; InputError(path) when the
   // destination is a symbolic link or a directory, or the temporary cannot be created.
-  explicit AtomicFile(std::string path);
+  explicit AtomicFile(std::string path, FileAccess access = FileAccess::kShared);
   ~AtomicFile();  // without commit(): the temporary is removed, the destination untouched
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -28,7 +34,7 @@ class AtomicFile {
   bool write(const char* data, size_t size);
   int error() const { return error_; }  // errno of the first failed write; 0: none
 
-  // fsync, permissions (the replaced file's, else 0666 minus the umask), rename into place.
+  // fsync, permissions (FileAccess), rename into place.
   // InputError(path) naming the step that failed (a failed write() included); the temporary
   // is removed then.
   void commit();
@@ -42,12 +48,14 @@ class AtomicFile {
   std::string temp_;
   int fd_ = -1;
   int error_ = 0;
-  bool replaces_ = false;  // a regular file exists at path_: its mode is kept
+  FileAccess access_;
+  bool replaces_ = false;  // a regular file exists at path_: a shared file keeps its mode
   mode_t mode_ = 0;
 };
 
 // write the whole of content to path through an AtomicFile.
-void write_file_atomically(const std::string& path, const std::string& content);
+void write_file_atomically(const std::string& path, const std::string& content,
+                           FileAccess access = FileAccess::kShared);
 
 // InputError(out, 0, field) when `out` names the same file as one of `inputs` (the same inode:
 // also through another path, a hard link or a symbolic link), so an output never replaces what
