@@ -31,7 +31,7 @@ function(helix_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(area kinematics planners calibration runtime tools security)
+foreach(area kinematics io planners calibration runtime tools security)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

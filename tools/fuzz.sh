@@ -20,7 +20,7 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DHELIX_FUZZ=ON -DHELIX_BUILD_TESTS=OFF \
   -DHELIX_BUILD_BENCHMARKS=OFF -DHELIX_BUILD_DAEMON=OFF >/dev/null
-nice -n 10 cmake --build build-fuzz --target "${targets[@]}"
+nice -n 10 cmake --build build-fuzz --parallel "${HELIX_JOBS:-$(nproc)}" --target "${targets[@]}"
 
 failed=()
 for t in "${targets[@]}"; do
@@ -34,7 +34,9 @@ for t in "${targets[@]}"; do
   if ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1" nice -n 15 "build-fuzz/bin/$t" \
       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$findings/" "${dict[@]}" "$work" "$corpus" 2>"build-fuzz/$t.log"; then
-    echo "   no finding ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/$t.log" | grep -o '[0-9]*$') runs)"
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/$t.log" | grep -o '[0-9]*$')
+    cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "build-fuzz/$t.log" | tail -n 1)
+    echo "   no finding ($runs runs, $cov)"
   else
     echo "   FINDING: see build-fuzz/$t.log and $findings/"
     failed+=("$t")

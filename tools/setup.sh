@@ -24,12 +24,14 @@ fi
 # clone each time); CCACHE_BASEDIR makes its keys independent of where the clone lives.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
 # HELIX_BUILD_DIR (default build) and HELIX_BUILD_TARGETS (default all) let tools/test.sh
-# build its sanitizer trees with the same steps; extra arguments go to cmake.
+# build its sanitizer trees with the same steps; extra arguments go to cmake. HELIX_JOBS
+# (default: the core count; ninja alone would run two more) bounds the compilers at once.
 build_dir="${HELIX_BUILD_DIR:-build}"
+jobs="${HELIX_JOBS:-$(nproc)}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@"
 if [ -n "${HELIX_BUILD_TARGETS:-}" ]; then
   # shellcheck disable=SC2086 # a space-separated list of targets
-  cmake --build "$build_dir" --target $HELIX_BUILD_TARGETS
+  cmake --build "$build_dir" --parallel "$jobs" --target $HELIX_BUILD_TARGETS
 else
-  cmake --build "$build_dir"
+  cmake --build "$build_dir" --parallel "$jobs"
 fi

@@ -206,6 +206,21 @@ TEST_F(BadModel, DuplicateKeyInsideAJoint) {
   expect_error(line, "joints[2].omega", "duplicate key (first given at line " + std::to_string(line) + ")");
 }
 
+// The limits main's generator reads (joint_defaults, a joint's own jerk and acceleration) get
+// the same refusal as every other key.
+TEST_F(BadModel, DuplicateJerkDefaultNamesBothLines) {
+  const int first = write_variant("  jerk_limit_rad_s3: 5000\n", "  jerk_limit_rad_s3: 5000\n  jerk_limit_rad_s3: 9000\n");
+  expect_error(first + 1, "joint_defaults.jerk_limit_rad_s3",
+               "duplicate key (first given at line " + std::to_string(first) + ")");
+}
+
+TEST_F(BadModel, DuplicateAccelerationInsideAJoint) {
+  const int line = write_variant("velocity_limit_deg_s: 150}\n  - {name: A3",
+                                 "velocity_limit_deg_s: 150, acceleration_limit_rad_s2: 8, "
+                                 "acceleration_limit_rad_s2: 9}\n  - {name: A3");
+  expect_error(line, "joints[1].acceleration_limit_rad_s2", "duplicate key (first given at line " + std::to_string(line) + ")");
+}
+
 TEST_F(BadModel, DuplicateToolNamesBothLines) {
   const int first = write_variant("  hand: {rpy_deg: [0, 0, 45]}", "  hand: {rpy_deg: [0, 0, 45]}\n  hand: {}");
   expect_error(first + 1, "tools.hand", "duplicate key (first given at line " + std::to_string(first) + ")");

@@ -196,6 +196,26 @@ TEST(DaemonConfig, DuplicateKeyNamesBothLines) {
       << e.what();
 }
 
+// The watchdog's tracking_error_limit_rad is a setting like the others: required, given once.
+TEST(DaemonConfig, TrackingErrorLimitIsRequiredAndGivenOnce) {
+  const InputError missing = load_error("no_tracking.yaml", with_line("tracking_error_limit_rad", ""));
+  EXPECT_EQ(missing.field(), "watchdog.tracking_error_limit_rad") << missing.what();
+  EXPECT_NE(std::string(missing.what()).find("cut short"), std::string::npos) << missing.what();
+
+  const std::string text =
+      with_line("tracking_error_limit_rad", "tracking_error_limit_rad: 0.2\n  tracking_error_limit_rad: 0.1");
+  const int first = line_of(text, "tracking_error_limit_rad");
+  const InputError twice = load_error("tracking_twice.yaml", text);
+  EXPECT_EQ(twice.field(), "watchdog.tracking_error_limit_rad");
+  EXPECT_EQ(twice.line(), first + 1) << twice.what();
+  EXPECT_NE(std::string(twice.what()).find("duplicate key (first given at line " + std::to_string(first) + ")"),
+            std::string::npos)
+      << twice.what();
+
+  const InputError zero = load_error("tracking_zero.yaml", with_line("tracking_error_limit_rad", "tracking_error_limit_rad: 0"));
+  EXPECT_EQ(zero.field(), "watchdog.tracking_error_limit_rad") << zero.what();
+}
+
 TEST(DaemonConfig, SyntaxErrorNamesTheLine) {
   const std::string text = with_line("velocity_fraction", "velocity_fraction: [1");
   const InputError e = load_error("syntax.yaml", text);

@@ -106,7 +106,7 @@ TEST(Helixd, BadConfigIsRefusedWithFileLineAndKey) {
 TEST(Helixd, ScriptWithAFailedRequestExitsNonZero) {
   const std::string file = temp_path("reject.yaml");
   std::ofstream(file) << "requests:\n  - {tick: 0, kind: move_joints, q_target_deg: [0, 0, 0, 0, 0, 90, 0]}\n";
-  EXPECT_EQ(run_helixd("--sim-time --script " + file + " --ticks 10"), 3);
+  EXPECT_EQ(run_helixd("--sim-time --script " + file + " --ticks 10"), 1);  // failed, not "no daemon"
   EXPECT_NE(read_file(temp_path("helixd.out")).find("rejected at tick 0: q_target[3]"), std::string::npos);
 }
 

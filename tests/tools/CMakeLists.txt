@@ -10,6 +10,9 @@ add_dependencies(test_plot_command helix)
 # Runs the helix binary: `helix ik --batch` on good and bad lines.
 helix_add_test(test_exit_codes SOURCES test_exit_codes.cpp)
 add_dependencies(test_exit_codes helix helixd)
+if(TARGET helix-sim-driver)
+  add_dependencies(test_exit_codes helix-sim-driver)
+endif()
 helix_add_test(test_ik_command
   SOURCES test_ik_command.cpp)
 add_dependencies(test_ik_command helix)

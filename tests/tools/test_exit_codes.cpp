@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -54,6 +55,13 @@ TEST(ExitCodes, EveryHelixParseErrorIsBadInputWithOneLine) {
       {"calib register --from a.txt", "--to"},                               // was 106
       {"calib register --from a --to b --method icp", "--method"},           // was 105
       {"kin fk '' 0 0 0 0 0 0", "argument 3 is empty"},                      // '' had read as 0
+      {"traj --limits --no-such-option", "--no-such-option"},
+      {"traj --from 0 0 x 0 0 0 0 --to 0 0 0 0 0 0 0", "x"},
+      {"traj --limits --rate-hz fast", "--rate-hz"},
+      {"security", "A subcommand is required"},
+      {"security init --operator op", "--dir"},
+      {"security init --dir /nonexistent/keystore --operator op --days 0", "--days"},
+      {"security check --profile /nonexistent/profile.xml", "/nonexistent/profile.xml"},
   };
   for (const auto& c : cases) {
     const ToolRun r = run(kBin + "/helix " + c.args);
@@ -93,6 +101,17 @@ TEST(ExitCodes, UnreadableAndDirectoryPathsAreNamed) {
 TEST(ExitCodes, AReachThatDoesNotConvergeIsFailedNotNoDaemon) {
   const ToolRun r = run(kBin + "/helix reach --goal 0.75 0 0.3 --max-iterations 1");
   EXPECT_EQ(r.status, 1) << r.err;
+}
+
+// The simulated driver too (its CLI11 errors had been 105-114).
+TEST(ExitCodes, SimDriverParseErrorsAreBadInput) {
+  if (!std::filesystem::exists(kBin + "/helix-sim-driver")) GTEST_SKIP() << "built without the daemon";
+  for (const char* args : {"--no-such-option", "--joints 0", "--rate fast", "--domain ''", "--joints 7 --q0-deg 1 2"}) {
+    const ToolRun r = run(kBin + "/helix-sim-driver " + args);
+    EXPECT_EQ(r.status, 2) << "helix-sim-driver " << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("helix-sim-driver: ", 0), 0u) << "helix-sim-driver " << args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << "helix-sim-driver " << args << "\n" << r.err;
+  }
 }
 
 TEST(ExitCodes, HelixdParseErrorsAreBadInput) {

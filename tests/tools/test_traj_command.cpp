@@ -1,10 +1,12 @@
 // `helix traj` end to end: runs the built binary and checks what it prints and writes.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -158,6 +160,8 @@ TEST(TrajCommand, BadInputIsOneLineAndExitTwo) {
       {"--from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --to-vel 0 0 0 0 0 0 9", "above its limit"},
       {"--limits --batch", "exactly one of"},
       {"--from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 nan", "--to"},
+      {"--from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --speed-scale 1e-300", "[0.001, 1]"},
+      {"--from 0 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4 --speed-scale 0", "[0.001, 1]"},
   };
   for (const Case& c : cases) {
     const TrajRun run = run_traj("--model " + kFci + " " + c.args);
@@ -172,6 +176,42 @@ TEST(TrajCommand, AMotionLeavingTheRangeIsRefused) {
   const TrajRun run = run_traj("--model " + kFci + " --from 2.8 0 0 -1.5 0 1.5 0 --from-vel 2 0 0 0 0 0 0 --to 2.85 0 0 -1.5 0 1.5 0");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.stderr_text.find("refused: position_limit_exceeded"), std::string::npos) << run.stderr_text;
+}
+
+}  // namespace
+
+namespace {
+
+// --csv is written like every other output: never over a symbolic link or the model it was
+// computed from, and a replaced file keeps its permissions.
+TEST(TrajCommand, CsvNeverReplacesASymbolicLinkOrTheModelAndKeepsTheMode) {
+  const helix::testing::TempDir dir("helix-traj-out");
+  const std::string motion = " --from 0 0 0 -1.5 0 1.5 0 --to 0.5 0 0 -1.5 0 1.5 0 --csv ";
+  const std::string target = dir.write("target.csv", "kept\n");
+  const std::string link = dir.file("link.csv");
+  std::filesystem::create_symlink(target, link);
+  const TrajRun through_link = run_traj("--model " + kFci + motion + link);
+  EXPECT_EQ(through_link.exit_code, 2) << through_link.stderr_text;
+  EXPECT_NE(through_link.stderr_text.find("is a symbolic link"), std::string::npos) << through_link.stderr_text;
+  std::stringstream kept;
+  kept << std::ifstream(target).rdbuf();
+  EXPECT_EQ(kept.str(), "kept\n");
+
+  const std::string model = dir.file("model.yaml");
+  std::filesystem::copy_file(kFci, model);
+  const TrajRun over_model = run_traj("--model " + model + motion + model);
+  EXPECT_EQ(over_model.exit_code, 2) << over_model.stderr_text;
+  EXPECT_NE(over_model.stderr_text.find("is the input file"), std::string::npos) << over_model.stderr_text;
+  EXPECT_EQ(std::filesystem::file_size(model), std::filesystem::file_size(kFci));
+
+  const std::string private_csv = dir.write("private.csv", "old\n");
+  ASSERT_EQ(::chmod(private_csv.c_str(), 0600), 0);
+  const TrajRun replaced = run_traj("--model " + kFci + motion + private_csv);
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.stderr_text;
+  struct stat st {};
+  ASSERT_EQ(::stat(private_csv.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  EXPECT_GT(std::filesystem::file_size(private_csv), 100u);
 }
 
 }  // namespace

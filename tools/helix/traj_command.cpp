@@ -16,6 +16,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "common/cli_exit.hpp"
+#include "controller/motion_types.hpp"
 #include "helix/io/atomic_file.hpp"
 #include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
@@ -174,8 +175,9 @@ int run(const TrajOptions& o) {
     throw InputError("<command line>", 0, o.from.empty() ? "--from" : "--to", "a motion needs both --from and --to");
   }
   if (!(o.rate_hz >= 0.0) || !std::isfinite(o.rate_hz)) throw InputError("<command line>", 0, "--rate-hz", "must be positive");
-  if (!(o.speed_scale > 0.0 && o.speed_scale <= 1.0)) {
-    throw InputError("<command line>", 0, "--speed-scale", "must be in (0, 1]");
+  // helixd's range: a smaller share would plan a motion lasting beyond any tick count.
+  if (!(o.speed_scale >= runtime::kMinSpeedScale && o.speed_scale <= 1.0)) {
+    throw InputError("<command line>", 0, "--speed-scale", "must be in [0.001, 1], as helixd's speed_scale");
   }
   const RobotDescription robot = load_model(o.model);
   if (!o.csv.empty()) io::refuse_to_replace_inputs(o.csv, {robot.source}, "--csv");

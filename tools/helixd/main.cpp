@@ -46,7 +46,7 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-// Replays the script; prints one line per request; 0 when every request completed.
+// Replays the script; prints one line per request; 0 when every request completed, else 1.
 int run_sim_time(const helix::config::DaemonConfig& config, const std::string& script_file, uint64_t ticks,
                  const std::string& log_file) {
   using namespace helix::runtime;
@@ -87,7 +87,7 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
   if (status != 0) std::printf("helixd: ended in fault: %s\n", io.last_status().fault_reason.data());
   if (unfinished > 0) {
     std::printf("helixd: %d of %zu requests did not complete\n", unfinished, io.entries().size());
-    return 3;
+    return helix::cli::kExitFailed;  // 3 is "no daemon answered", which a script run never is
   }
   if (log_failed) return helix::cli::kExitFailed;
   return status;

@@ -10,6 +10,13 @@ home:
   - [0, 0, -1, 0.926]
   - [0, 0, 0, 1]
 
+# Acceleration and jerk limits: defaults, not the seed's (it gives velocity limits only) and not
+# measured on an arm: Franka Research 3's published values (10 rad/s^2 and 5000 rad/s^3 on every
+# joint). A real arm's file gives its own (config/panda-fci.yaml, config/fr3.yaml).
+joint_defaults:
+  acceleration_limit_rad_s2: 10
+  jerk_limit_rad_s3: 5000
+
 # origin (optional, all joints or none): a point on each axis at home, where a drawing puts
 # the joint (Franka's frame origins: d1 0.333, d3 0.316, a4 0.0825, d5 0.384, a7 0.088); the
 # loader checks v = -omega x origin.
