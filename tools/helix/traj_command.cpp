@@ -15,6 +15,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "common/cli_exit.hpp"
+#include "controller/motion_types.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 #include "traj_csv.hpp"
@@ -148,7 +151,7 @@ int run_motion(const TrajOptions& o, const ArmModel<N>& model, const OtgLimits<N
   std::printf("duration_s %s ticks %ld limiting_joint %d synchronisation %s\n", format_number(tr.duration()).c_str(),
               ticks, tr.limiting_joint() + 1, sync_name(tr.synchronization()));
   if (!o.csv.empty()) write_csv<N>(o.csv, tr, dt, ticks);
-  if (!o.check) return 0;
+  if (!o.check) return kExitDone;
   FrankaSignalCheck<N> check(l.v_max, l.a_max, l.j_max, dt);
   check.reset(s.q, s.dq, s.ddq);
   check.begin_motion();
@@ -160,7 +163,7 @@ int run_motion(const TrajOptions& o, const ArmModel<N>& model, const OtgLimits<N
               static_cast<long long>(c.velocity), static_cast<long long>(c.acceleration),
               static_cast<long long>(c.jerk), static_cast<long long>(c.start), static_cast<long long>(c.end),
               format_number(p.velocity).c_str(), format_number(p.acceleration).c_str(), format_number(p.jerk).c_str());
-  return c.total() == 0 ? 0 : 1;
+  return c.total() == 0 ? kExitDone : kExitFailed;
 }
 
 int run(const TrajOptions& o) {
@@ -172,12 +175,14 @@ int run(const TrajOptions& o) {
     throw InputError("<command line>", 0, o.from.empty() ? "--from" : "--to", "a motion needs both --from and --to");
   }
   if (!(o.rate_hz >= 0.0) || !std::isfinite(o.rate_hz)) throw InputError("<command line>", 0, "--rate-hz", "must be positive");
-  if (!(o.speed_scale > 0.0 && o.speed_scale <= 1.0)) {
-    throw InputError("<command line>", 0, "--speed-scale", "must be in (0, 1]");
+  // helixd's range: a smaller share would plan a motion lasting beyond any tick count.
+  if (!(o.speed_scale >= runtime::kMinSpeedScale && o.speed_scale <= 1.0)) {
+    throw InputError("<command line>", 0, "--speed-scale", "must be in [0.001, 1], as helixd's speed_scale");
   }
   const RobotDescription robot = load_model(o.model);
+  if (!o.csv.empty()) io::refuse_to_replace_inputs(o.csv, {robot.source}, "--csv");
   const double rate_hz = o.rate_hz > 0.0 ? o.rate_hz : robot.command_rate_hz > 0.0 ? robot.command_rate_hz : 1000.0;
-  int code = 0;
+  int code = kExitDone;
   with_arm_model(robot, o.model.tool, [&](const auto& model) {
     constexpr int N = std::decay_t<decltype(model)>::kJoints;
     OtgLimits<N> l = generator_limits(model, robot.source);
@@ -220,10 +225,10 @@ void register_traj_command(CLI::App& app) {
         return run(*options);
       } catch (const Refused& e) {
         std::cerr << "helix: " << e.what() << "\n";
-        return 1;
+        return kExitFailed;
       }
     }();
-    if (code != 0) throw CLI::RuntimeError(code);
+    if (code != kExitDone) throw CLI::RuntimeError(code);
   });
 }
 

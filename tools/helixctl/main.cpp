@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli_exit.hpp"
 #include "controller/motion_types.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_client.hpp"
@@ -32,12 +33,14 @@ using helix::runtime::ReplyKind;
 using helix::runtime::RequestKind;
 using Seconds = DdsClient::Seconds;
 
-constexpr int kExitRefused = 1;
-constexpr int kExitNoDaemon = 3;
+// The exit-status table every tool shares (tools/common/cli_exit.hpp).
+constexpr int kExitRefused = helix::cli::kExitFailed;
+using helix::cli::kExitBadInput;
+using helix::cli::kExitDone;
+using helix::cli::kExitNoDaemon;
 constexpr double kDegToRad = M_PI / 180.0;
 
 std::atomic<bool> g_interrupted{false};
-constexpr int kExitBadInput = 2;
 
 // Every number on the command line: the whole argument must be one finite number. CLI11 alone
 // reads '' as 0 (an empty argument moved the arm) and accepts nan and inf.
@@ -222,12 +225,12 @@ int send_request(const MotionRequest& request, const Options& o) {
         case ReplyKind::kAccepted:
           accepted = true;
           std::cout << kind_name << " " << request.id << ": accepted" << std::endl;
-          if (o.no_wait) return 0;
+          if (o.no_wait) return kExitDone;
           break;
         case ReplyKind::kCompleted:
           std::cout << kind_name << " " << request.id << ": completed"
                     << (reason.empty() ? "" : " (" + reason + ")") << std::endl;
-          return 0;
+          return kExitDone;
       }
     }
     ControllerStatus status;
@@ -281,7 +284,7 @@ int show_state(const Options& o) {
     if (!o.follow || (o.count > 0 && printed >= o.count)) break;
   }
   std::fflush(stdout);
-  return 0;
+  return kExitDone;
 }
 
 int show_status(const Options& o) {
@@ -310,7 +313,7 @@ int show_status(const Options& o) {
               static_cast<unsigned long long>(counters.dropped_samples),
               static_cast<unsigned long long>(counters.rejected_requests),
               static_cast<unsigned long long>(counters.refused_requests));
-  return 0;
+  return kExitDone;
 }
 
 }  // namespace
@@ -372,8 +375,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help, or the parse error and how to get help
-    return code == 0 ? 0 : kExitBadInput;
+    return helix::cli::exit_status_of(app, e, "helixctl");  // help: 0; a mistake: one line, 2
   }
   std::signal(SIGINT, [](int) { g_interrupted.store(true); });
   std::signal(SIGTERM, [](int) { g_interrupted.store(true); });
@@ -401,5 +403,5 @@ int main(int argc, char** argv) {
     std::cerr << "helixctl: error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  return 0;
+  return kExitDone;
 }
