@@ -19,15 +19,6 @@ constexpr const char* kReply = "motion_reply";
 // Every domain id helix accepts: ports 7400 + 250 * domain must fit in 16 bits.
 constexpr int kLastDomain = 232;
 
-std::string iso_utc(TimePoint t) {
-  const time_t seconds = std::chrono::system_clock::to_time_t(t);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  return text;
-}
-
 std::string domains_xml(const char* indent) {
   std::ostringstream out;
   out << indent << "<domains><id_range><min>0</min><max>" << kLastDomain << "</max></id_range></domains>\n";
@@ -139,8 +130,8 @@ std::string permissions_xml(const std::string& grant_name, const std::string& su
       << "    <grant name=\"" << grant_name << "\">\n"
       << "      <subject_name>" << subject << "</subject_name>\n"
       << "      <validity>\n"
-      << "        <not_before>" << iso_utc(validity.not_before) << "</not_before>\n"
-      << "        <not_after>" << iso_utc(validity.not_after) << "</not_after>\n"
+      << "        <not_before>" << utc_text(validity.not_before, "%Y-%m-%dT%H:%M:%S") << "</not_before>\n"
+      << "        <not_after>" << utc_text(validity.not_after, "%Y-%m-%dT%H:%M:%S") << "</not_after>\n"
       << "      </validity>\n"
       << "      <allow_rule>\n"
       << domains_xml("        ");

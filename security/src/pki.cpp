@@ -16,6 +16,15 @@
 
 namespace helix::security {
 
+std::string utc_text(TimePoint t, const char* format) {
+  const time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&seconds, &tm);
+  char text[64];
+  std::strftime(text, sizeof text, format, &tm);
+  return text;
+}
+
 namespace {
 
 // What OpenSSL said last (its error queue), then the queue is cleared for the next call.

@@ -62,14 +62,8 @@ bool parse_time(const char* text, TimePoint& t) {
   return true;
 }
 
-std::string utc_text(TimePoint t) {
-  const time_t seconds = std::chrono::system_clock::to_time_t(t);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &tm);
-  return text;
-}
+// How validity times appear in the reasons the checks give.
+constexpr const char* kShownTime = "%Y-%m-%d %H:%M:%S UTC";
 
 class Checker {
  public:
@@ -163,8 +157,8 @@ void check_grant(const Checker& check, const std::string& permissions, const std
       check.fail(property::kPermissions, "the grant for " + subject + " has no readable validity");
     }
     if (now < from || now > to) {
-      check.fail(property::kPermissions, "the grant for " + subject + " is valid from " + utc_text(from) + " to " +
-                                             utc_text(to) + ", not now (" + utc_text(now) + ")");
+      check.fail(property::kPermissions, "the grant for " + subject + " is valid from " + utc_text(from, kShownTime) + " to " +
+                                             utc_text(to, kShownTime) + ", not now (" + utc_text(now, kShownTime) + ")");
     }
     return;
   }
@@ -225,7 +219,7 @@ ParticipantIdentity check_security_properties(const Properties& properties, cons
   if (const std::string problem = verification_problem(certificate, identity_ca, now); !problem.empty()) {
     check.fail(property::kIdentityCertificate,
                "does not verify against the identity CA: " + problem + " (valid until " +
-                   utc_text(not_after(certificate)) + ")");
+                   utc_text(not_after(certificate), kShownTime) + ")");
   }
   const std::string key_file = check.path(property::kPrivateKey);
   PrivateKey key;

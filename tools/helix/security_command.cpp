@@ -29,15 +29,6 @@ struct SecurityOptions {
   std::string profile_name = kSecureProfileName;
 };
 
-std::string date_text(TimePoint t) {
-  const time_t seconds = std::chrono::system_clock::to_time_t(t);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d", &tm);
-  return text;
-}
-
 std::vector<ParticipantSpec> clients_of(const SecurityOptions& o) {
   std::vector<ParticipantSpec> clients;
   for (const std::string& name : o.operators) clients.push_back({name, Role::kOperator});
@@ -57,7 +48,7 @@ void run_init(const SecurityOptions& o) {
   const std::string root = fs::path(profiles.front()).parent_path().parent_path().string();  // DIR/helixd/..
   std::printf("keystore %s: identity CA and permissions CA (separate), topics %s/..., certificates valid until %s\n",
               root.c_str(), o.keystore.topic_prefix.c_str(),
-              date_text(std::chrono::system_clock::now() + std::chrono::hours(24) * o.keystore.days).c_str());
+              utc_text(std::chrono::system_clock::now() + std::chrono::hours(24) * o.keystore.days, "%Y-%m-%d").c_str());
   for (const std::string& profile : profiles) print_participant(profile);
   std::printf("helixd.yaml:  dds: {profile_file: %s/helixd/profile.xml, profile_name: %s}\n", root.c_str(),
               kSecureProfileName);
@@ -83,7 +74,7 @@ void run_check(const SecurityOptions& o) {
   const ParticipantIdentity id = check_security_properties(properties, o.profile);
   std::printf("ok: %s identity %s (%s), certificate valid until %s; governance and permissions signed by the "
               "permissions CA\n",
-              id.role.c_str(), id.name.c_str(), id.subject.c_str(), date_text(id.certificate_expires).c_str());
+              id.role.c_str(), id.name.c_str(), id.subject.c_str(), utc_text(id.certificate_expires, "%Y-%m-%d").c_str());
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ namespace helix::security {
 
 using TimePoint = std::chrono::system_clock::time_point;
 
+// t in UTC through strftime's `format` ("%Y-%m-%d" and the like): one helper for the dates
+// the keystore writes into documents and prints.
+std::string utc_text(TimePoint t, const char* format);
+
 struct Validity {
   TimePoint not_before;
   TimePoint not_after;
