@@ -160,7 +160,7 @@ TEST(Pa1Files, MalformedFramesFilesNameTheLine) {
     read_calbody((dir.path() / "missing.txt").string());
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
   }
 }
 

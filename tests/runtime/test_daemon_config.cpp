@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "helix/input_error.hpp"
+#include "daemon_config_text.hpp"
 #include "temp_file.hpp"
 
 namespace helix::config {
@@ -21,50 +22,10 @@ std::string write_config(const std::string& name, const std::string& text) {
   return dir.write(name, text);
 }
 
-std::string read_text(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using helix::testing::line_of;
+using helix::testing::with_line;
 
-// The shipped config/helixd.yaml (every setting given), its robot model path made absolute.
-std::string shipped_text() {
-  std::string text = read_text(kSource + "/config/helixd.yaml");
-  const std::string model = "robot_model: panda.yaml";
-  text.replace(text.find(model), model.size(), "robot_model: " + kSource + "/config/panda.yaml");
-  return text;
-}
-
-// The shipped text with the first line that starts (after its indentation) with `key:` replaced
-// by `replacement` (same indentation), or removed when replacement is empty.
-std::string with_line(const std::string& key, const std::string& replacement, std::string text = shipped_text()) {
-  size_t pos = 0;
-  while (pos < text.size()) {
-    const size_t end = text.find('\n', pos);
-    const std::string line = text.substr(pos, end - pos);
-    const size_t indent = line.find_first_not_of(' ');
-    if (indent != std::string::npos && line.compare(indent, key.size() + 1, key + ":") == 0) {
-      const std::string updated = replacement.empty() ? "" : line.substr(0, indent) + replacement + "\n";
-      text.replace(pos, end - pos + 1, updated);
-      return text;
-    }
-    pos = end + 1;
-  }
-  ADD_FAILURE() << "no line '" << key << ":' in the shipped helixd.yaml";
-  return text;
-}
-
-// 1-based line of the first line starting (after indentation) with `key:`.
-int line_of(const std::string& text, const std::string& key) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const size_t indent = line.find_first_not_of(' ');
-    if (indent != std::string::npos && line.compare(indent, key.size() + 1, key + ":") == 0) return n;
-  }
-  return 0;
-}
+std::string shipped_text() { return helix::testing::shipped_daemon_config_text(); }
 
 // Loads and returns the error (fails the test when the file loads).
 InputError load_error(const std::string& name, const std::string& text) {
