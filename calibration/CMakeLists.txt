@@ -4,7 +4,6 @@ add_library(helix_calibration STATIC
   src/registration.cpp
   src/pivot.cpp
   src/text_lines.cpp
-  src/atomic_file.cpp
   src/pa1_files.cpp
   src/pa1.cpp
   src/hand_eye.cpp
@@ -12,4 +11,4 @@ add_library(helix_calibration STATIC
 add_library(helix::calibration ALIAS helix_calibration)
 target_include_directories(helix_calibration PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(helix_calibration PUBLIC helix::kinematics)
+target_link_libraries(helix_calibration PUBLIC helix::kinematics helix::io)

@@ -13,7 +13,7 @@ target_include_directories(helix_config PUBLIC
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 target_include_directories(helix_config PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(helix_config PUBLIC helix::kinematics yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_link_libraries(helix_config PUBLIC helix::kinematics helix::io yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)
@@ -39,10 +39,11 @@ add_library(helix_runtime STATIC
   daemon/daemon.cpp
   script/script.cpp
   script/csv_log.cpp
+  script/rotating_log_file.cpp
   script/async_csv_log.cpp)
 add_library(helix::runtime ALIAS helix_runtime)
 target_include_directories(helix_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
 find_package(Boost REQUIRED)  # header-only: boost::lockfree (the logging thread's queue)
 find_package(Threads REQUIRED)
-target_link_libraries(helix_runtime PUBLIC helix::config helix::planners Boost::headers Threads::Threads)
+target_link_libraries(helix_runtime PUBLIC helix::config helix::planners helix::io Boost::headers Threads::Threads)

@@ -1,3 +1,10 @@
+# The exit-status table of every tool (0 done, 1 refused/failed, 2 bad input, 3 no daemon) and
+# CLI11's errors mapped onto it: tools/common/cli_exit.hpp, header-only.
+add_library(helix_cli_exit INTERFACE)
+add_library(helix::cli_exit ALIAS helix_cli_exit)
+target_include_directories(helix_cli_exit INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_cli_exit INTERFACE helix::kinematics CLI11::CLI11)
+
 # The offline tool `helix`: one file per subcommand, registered in helix/main.cpp.
 add_executable(helix
   helix/main.cpp
@@ -25,7 +32,7 @@ foreach(joints RANGE 1 8)
 endforeach()
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/helix)
 target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config
-  helix::security CLI11::CLI11)
+  helix::security helix::cli_exit)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml"
   HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
@@ -37,7 +44,7 @@ target_compile_definitions(helix PRIVATE
 
 # helixd, the control daemon; without DDS it still runs --sim-time scripts.
 add_executable(helixd helixd/main.cpp)
-target_link_libraries(helixd PRIVATE helix::runtime CLI11::CLI11)
+target_link_libraries(helixd PRIVATE helix::runtime helix::cli_exit)
 target_compile_definitions(helixd PRIVATE HELIX_DEFAULT_DAEMON_CONFIG="${PROJECT_SOURCE_DIR}/config/helixd.yaml")
 if(TARGET helix_dds)
   target_link_libraries(helixd PRIVATE helix::dds)
@@ -47,9 +54,9 @@ endif()
 # helixd's DDS clients: helixctl and the simulated external arm driver.
 if(HELIX_BUILD_DAEMON)
   add_executable(helixctl helixctl/main.cpp)
-  target_link_libraries(helixctl PRIVATE helix::dds CLI11::CLI11 Eigen3::Eigen)
+  target_link_libraries(helixctl PRIVATE helix::dds helix::cli_exit Eigen3::Eigen)
   add_executable(helix-sim-driver helix-sim-driver/main.cpp)
-  target_link_libraries(helix-sim-driver PRIVATE helix::dds CLI11::CLI11)
+  target_link_libraries(helix-sim-driver PRIVATE helix::dds helix::cli_exit)
   if(HELIX_BUILD_BENCHMARKS)
     # A plain executable (not Google Benchmark): it measures a running daemon's stream.
     add_executable(bench_dds_latency bench/bench_dds_latency.cpp)

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "config/yaml_reader.hpp"
-#include "helix/calibration/atomic_file.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/security/secure_profile.hpp"
 
@@ -19,8 +19,8 @@ namespace helix::security {
 namespace {
 
 namespace fs = std::filesystem;
-using calibration::FileAccess;
-using calibration::write_file_atomically;
+using io::FileAccess;
+using io::write_file_atomically;
 
 struct Authority {
   Certificate certificate;

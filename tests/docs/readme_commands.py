@@ -12,7 +12,7 @@ with these rewrites only:
     seconds and counts as started if it was still running then;
   - a line whose comment says `rejected` must fail (exit 1 or 2), every other line succeed.
 Background jobs (`... &`) are stopped at the end of their block. `tools/test.sh` and
-`tools/soak.sh` are not run (they are what runs this check).
+`tools/soak.sh` are not run (they are what runs this check), nor `tools/fuzz.sh` (minutes a target).
 
 Usage: readme_commands.py --repo DIR --build DIR --fixtures DIR --domain D
 """
@@ -124,7 +124,7 @@ def main():
             script = ["set -euo pipefail", "trap 'kill $(jobs -p) 2>/dev/null || true; wait' EXIT"]
             for number, line in lines:
                 command, comment = split_comment(line)
-                if not command or re.match(r"tools/(test|soak)\.sh\b", command):
+                if not command or re.match(r"tools/(test|soak|fuzz)\.sh\b", command):
                     continue
                 commands += 1
                 script.append("echo '+ README.md:%d: %s'" % (number, command.replace("'", "'\\''")))

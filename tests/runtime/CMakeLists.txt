@@ -1,6 +1,7 @@
 # DDS bridge and daemon-over-DDS tests (need Fast DDS: HELIX_BUILD_DAEMON).
 if(HELIX_BUILD_DAEMON)
   helix_add_test(dds_bridge_test SOURCES test_dds_bridge.cpp LIBS helix::dds)
+  helix_add_test(ros2_dds_test SOURCES test_ros2_dds.cpp LIBS helix::dds helix::config)
   if(TARGET helixd)
     # helixd, helixctl and helix-sim-driver run as processes from HELIX_BIN_DIR.
     helix_add_test(dds_daemon_test SOURCES test_dds_daemon.cpp LIBS helix::dds helix::config)
@@ -13,11 +14,15 @@ endif()
 # The control daemon's core: deterministic loop tests on the simulated clock.
 helix_add_test(runtime_core_test
   SOURCES test_latency_histogram.cpp test_fixed_rate_loop.cpp test_limit_enforcer.cpp test_daemon_config.cpp
+    test_ros2_config.cpp
   LIBS helix::runtime)
 helix_add_test(controller_test SOURCES test_controller.cpp test_script.cpp LIBS helix::runtime)
 # URDF arms (tests/urdf) in helixd: the daemon config and sim-time sessions on 4, 6 and 7 joints.
 helix_add_test(urdf_arm_test SOURCES test_urdf_arm.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)
+# The logs when writes fail, rotation, atomic --sim-time logs (helixd as a process too).
+helix_add_test(log_file_test SOURCES test_log_file.cpp LIBS helix::runtime)
+add_dependencies(log_file_test helixd)
 if(TARGET bench_loop)
   add_test(NAME bench_loop_smoke COMMAND bench_loop --seconds 2)
 endif()

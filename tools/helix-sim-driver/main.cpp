@@ -14,6 +14,7 @@
 #include <iostream>
 #include <vector>
 
+#include "common/cli_exit.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_arm_backend.hpp"
 #include "dds/dds_participant.hpp"
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   app.add_option("--profile-name", dds.profile_name, "participant profile")->capture_default_str();
-  app.add_option("--domain", dds.domain_id, "DDS domain id")
+  app.add_option("--domain", dds.domain_id, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")
       ->check(CLI::Range(0, helix::dds::kMaxDomainId))
       ->capture_default_str();
   app.add_option("--prefix", dds.topic_prefix, "topic prefix (as helixd's)")->capture_default_str();
@@ -116,20 +117,24 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--duration", duration_s, "stop after this many seconds (0: run until SIGINT)")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> status = helix::cli::parse_command_line(app, argc, argv, "helix-sim-driver")) {
+    return *status;
+  }
   if (static_cast<int>(q0_deg.size()) != joints) {
     std::cerr << "helix-sim-driver: --q0-deg needs " << joints << " values, got "
               << q0_deg.size() << "\n";
-    return 2;
+    return helix::cli::kExitBadInput;
   }
   std::vector<double> q(static_cast<size_t>(joints));
   for (int i = 0; i < joints; ++i) q[i] = q0_deg[i] * M_PI / 180.0;
   std::signal(SIGINT, [](int) { g_stop.store(true); });
   std::signal(SIGTERM, [](int) { g_stop.store(true); });
   try {
+    // ROS_DOMAIN_ID replaces the default domain; an explicit --domain is more specific still.
+    if (app.get_option("--domain")->count() == 0) helix::dds::apply_ros_domain_id(dds);
     return run(dds, joints, q, rate_hz, lag_s, duration_s);
   } catch (const helix::InputError& e) {
     std::cerr << "helix-sim-driver: " << e.what() << "\n";
-    return 2;
+    return helix::cli::kExitBadInput;
   }
 }

@@ -2,15 +2,14 @@
 // (see with_arm_model in cli_common.hpp).
 #pragma once
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <numbers>
+#include <sstream>
 #include <vector>
 
 #include "cli_common.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
 namespace helix::cli::reach {
@@ -30,38 +29,27 @@ struct ReachOptions {
 // The trace CSV (the plots read it; keep the columns stable):
 //   iteration,q1..qN,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change,
 //   wall1_distance,...   (iteration 0 = the start)
-// Written to a temporary file in the same directory, then renamed: no half-written file.
+// Written atomically (helix/io/atomic_file.hpp): no half-written file, never over a symbolic
+// link, a replaced file keeps its permissions.
 template <typename Row>
 void write_trace(const std::string& file, const std::vector<Row>& rows, int count, int joints, int walls) {
-  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file, 0, "--trace", "cannot write " + tmp);
-    out << "iteration";
-    for (int i = 1; i <= joints; ++i) out << ",q" << i;
-    out << ",tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change";
-    for (int k = 1; k <= walls; ++k) out << ",wall" << k << "_distance";
+  std::ostringstream out;
+  out << "iteration";
+  for (int i = 1; i <= joints; ++i) out << ",q" << i;
+  out << ",tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,distance_to_goal,axis_change";
+  for (int k = 1; k <= walls; ++k) out << ",wall" << k << "_distance";
+  out << "\n";
+  for (int r = 0; r < count; ++r) {
+    const Row& row = rows[static_cast<size_t>(r)];
+    out << row.iteration;
+    for (int i = 0; i < joints; ++i) out << "," << format_number(row.q(i));
+    for (int i = 0; i < 3; ++i) out << "," << format_number(row.tip(i));
+    for (int i = 0; i < 3; ++i) out << "," << format_number(row.axis(i));
+    out << "," << format_number(row.distance_to_goal) << "," << format_number(row.axis_change);
+    for (int k = 0; k < walls; ++k) out << "," << format_number(row.wall_distance[static_cast<size_t>(k)]);
     out << "\n";
-    for (int r = 0; r < count; ++r) {
-      const Row& row = rows[static_cast<size_t>(r)];
-      out << row.iteration;
-      for (int i = 0; i < joints; ++i) out << "," << format_number(row.q(i));
-      for (int i = 0; i < 3; ++i) out << "," << format_number(row.tip(i));
-      for (int i = 0; i < 3; ++i) out << "," << format_number(row.axis(i));
-      out << "," << format_number(row.distance_to_goal) << "," << format_number(row.axis_change);
-      for (int k = 0; k < walls; ++k) out << "," << format_number(row.wall_distance[static_cast<size_t>(k)]);
-      out << "\n";
-    }
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(file, 0, "--trace", "write failed");
-    }
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(file, 0, "--trace", "cannot rename " + tmp + " to " + file);
-  }
+  io::write_file_atomically(file, out.str());
 }
 
 template <int N>

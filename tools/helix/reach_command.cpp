@@ -2,8 +2,9 @@
 // per-iteration trace CSV for the plots.
 #include <memory>
 
-#include "reach_arm.hpp"
 #include "commands.hpp"
+#include "common/cli_exit.hpp"
+#include "reach_arm.hpp"
 #include "reach_cases.hpp"
 
 namespace helix::cli {
@@ -31,7 +32,7 @@ void register_reach_command(CLI::App& app) {
     with_arm_model(robot, tool, [&](const auto& model) {
       converged = run_reach(*o, model);
     });
-    if (!converged) throw CLI::RuntimeError(3);
+    if (!converged) throw CLI::RuntimeError(kExitFailed);  // ran, but did not reach the goal
   });
 }
 

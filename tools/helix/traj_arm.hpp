@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cli_common.hpp"
+#include "common/cli_exit.hpp"
 #include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 #include "traj_csv.hpp"
@@ -140,7 +141,7 @@ int run_motion(const TrajOptions& o, const ArmModel<N>& model, const OtgLimits<N
   std::printf("duration_s %s ticks %ld limiting_joint %d synchronisation %s\n", format_number(tr.duration()).c_str(),
               ticks, tr.limiting_joint() + 1, sync_name(tr.synchronization()));
   if (!o.csv.empty()) write_csv<N>(o.csv, tr, dt, ticks);
-  if (!o.check) return 0;
+  if (!o.check) return kExitDone;
   FrankaSignalCheck<N> check(l.v_max, l.a_max, l.j_max, dt);
   check.reset(s.q, s.dq, s.ddq);
   check.begin_motion();
@@ -152,7 +153,7 @@ int run_motion(const TrajOptions& o, const ArmModel<N>& model, const OtgLimits<N
               static_cast<long long>(c.velocity), static_cast<long long>(c.acceleration),
               static_cast<long long>(c.jerk), static_cast<long long>(c.start), static_cast<long long>(c.end),
               format_number(p.velocity).c_str(), format_number(p.acceleration).c_str(), format_number(p.jerk).c_str());
-  return c.total() == 0 ? 0 : 1;
+  return c.total() == 0 ? kExitDone : kExitFailed;
 }
 
 // The generator's work on a fixed-size arm: --limits, --batch or one motion. Returns the exit code.
@@ -167,7 +168,7 @@ int run_traj(const TrajOptions& o, const std::string& source, double rate_hz, co
   } else {
     return run_motion<N>(o, model, l, 1.0 / rate_hz);
   }
-  return 0;
+  return kExitDone;
 }
 
 }  // namespace helix::cli::traj

@@ -11,6 +11,9 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "common/cli_exit.hpp"
+#include "controller/motion_types.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "traj_arm.hpp"
 
 namespace helix::cli {
@@ -28,12 +31,14 @@ int run(const TrajOptions& o) {
     throw InputError("<command line>", 0, o.from.empty() ? "--from" : "--to", "a motion needs both --from and --to");
   }
   if (!(o.rate_hz >= 0.0) || !std::isfinite(o.rate_hz)) throw InputError("<command line>", 0, "--rate-hz", "must be positive");
-  if (!(o.speed_scale > 0.0 && o.speed_scale <= 1.0)) {
-    throw InputError("<command line>", 0, "--speed-scale", "must be in (0, 1]");
+  // helixd's range: a smaller share would plan a motion lasting beyond any tick count.
+  if (!(o.speed_scale >= runtime::kMinSpeedScale && o.speed_scale <= 1.0)) {
+    throw InputError("<command line>", 0, "--speed-scale", "must be in [0.001, 1], as helixd's speed_scale");
   }
   const RobotDescription robot = load_model(o.model);
+  if (!o.csv.empty()) io::refuse_to_replace_inputs(o.csv, {robot.source}, "--csv");
   const double rate_hz = o.rate_hz > 0.0 ? o.rate_hz : robot.command_rate_hz > 0.0 ? robot.command_rate_hz : 1000.0;
-  int code = 0;
+  int code = kExitDone;
   with_arm_model(robot, o.model.tool, [&](const auto& model) { code = run_traj(o, robot.source, rate_hz, model); });
   return code;
 }
@@ -65,10 +70,10 @@ void register_traj_command(CLI::App& app) {
         return run(*options);
       } catch (const Refused& e) {
         std::cerr << "helix: " << e.what() << "\n";
-        return 1;
+        return kExitFailed;
       }
     }();
-    if (code != 0) throw CLI::RuntimeError(code);
+    if (code != kExitDone) throw CLI::RuntimeError(code);
   });
 }
 

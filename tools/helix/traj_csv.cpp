@@ -1,7 +1,5 @@
 #include "traj_csv.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,40 +9,31 @@
 
 #include "cli_common.hpp"
 #include "helix/input_error.hpp"
+#include "helix/io/atomic_file.hpp"
+#include "helix/io/input_file.hpp"
 
 namespace helix::cli {
 
 void write_traj_csv(const std::string& file, const std::vector<TrajRow>& rows) {
-  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file, 0, "--csv", "cannot write " + tmp);
-    const size_t n = rows.empty() ? 0 : rows.front().q.size();
-    out << "t";
-    for (const char* name : {"q", "dq", "ddq"}) {
-      for (size_t i = 1; i <= n; ++i) out << "," << name << i;
+  std::ostringstream out;
+  const size_t n = rows.empty() ? 0 : rows.front().q.size();
+  out << "t";
+  for (const char* name : {"q", "dq", "ddq"}) {
+    for (size_t i = 1; i <= n; ++i) out << "," << name << i;
+  }
+  out << "\n";
+  for (const TrajRow& r : rows) {
+    out << format_number(r.t);
+    for (const std::vector<double>* column : {&r.q, &r.dq, &r.ddq}) {
+      for (double v : *column) out << "," << format_number(v);
     }
     out << "\n";
-    for (const TrajRow& r : rows) {
-      out << format_number(r.t);
-      for (const std::vector<double>* column : {&r.q, &r.dq, &r.ddq}) {
-        for (double v : *column) out << "," << format_number(v);
-      }
-      out << "\n";
-    }
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(file, 0, "--csv", "write failed");
-    }
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(file, 0, "--csv", "cannot rename " + tmp + " to " + file);
-  }
+  io::write_file_atomically(file, out.str());
 }
 
 std::vector<TrajRow> read_traj_csv(const std::string& file, int& joint_count) {
+  io::require_readable_file(file, "--csv");
   std::ifstream in(file);
   if (!in) throw InputError(file, 0, "--csv", "cannot open");
   std::string line;
