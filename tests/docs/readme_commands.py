@@ -14,6 +14,11 @@ with these rewrites only:
 Background jobs (`... &`) are stopped at the end of their block. `tools/test.sh` and
 `tools/soak.sh` are not run (they are what runs this check), nor `tools/fuzz.sh` (minutes a target).
 
+Before the blocks run, every `--option` the README names anywhere (prose, tables, code) must be
+one that a tool's --help lists (helix, helixd, helixctl, helix-sim-driver and their
+subcommands, walked through CLI11's "Subcommands:" lists; the shell scripts' usage lines), so a
+renamed or removed option cannot stay documented.
+
 Usage: readme_commands.py --repo DIR --build DIR --fixtures DIR --domain D
 """
 import argparse
@@ -84,6 +89,55 @@ def rewrite(command, comment, scratch, domain):
     return command
 
 
+# Options of programs that are not helix's own, as the README shows them.
+OTHER_PROGRAMS_OPTIONS = {"--install", "--prefix", "--sanitize", "--tsan"}
+TOOLS = ("helix", "helixd", "helixctl", "helix-sim-driver")
+
+
+def help_texts(build):
+    """Every --help text of the tools and their subcommands, depth first."""
+    texts = []
+    pending = [[os.path.join(build, "bin", tool)] for tool in TOOLS]
+    while pending:
+        argv = pending.pop()
+        result = subprocess.run(argv + ["--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                timeout=60)
+        if result.returncode != 0:
+            raise SystemExit("readme_commands: %s --help exited %d:\n%s" % (" ".join(argv), result.returncode,
+                                                                          result.stdout))
+        texts.append(result.stdout)
+        in_subcommands = False
+        for line in result.stdout.split("\n"):
+            if line.strip() in ("Subcommands:", "SUBCOMMANDS:"):
+                in_subcommands = True
+            elif in_subcommands and re.match(r"^  [a-z][a-z0-9-]*( |$)", line):
+                pending.append(argv + [line.split()[0]])
+            elif in_subcommands and line and not line.startswith(" "):
+                in_subcommands = False
+    return texts
+
+
+def documented_options(readme):
+    """(line number, --option) for every long option the README names."""
+    found = []
+    for number, line in enumerate(open(readme, encoding="utf-8").read().split("\n"), start=1):
+        for option in re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", line):
+            found.append((number, option))
+    return found
+
+
+def undocumented_in_help(readme, build, repo):
+    """README options no tool's --help lists: 'README.md:LINE: --option' lines."""
+    known = set(OTHER_PROGRAMS_OPTIONS)
+    for text in help_texts(build):
+        known.update(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", text))
+    for script in ("tools/test.sh", "tools/soak.sh", "tools/fuzz.sh", "tools/run.sh"):
+        path = os.path.join(repo, script)
+        if os.path.exists(path):
+            known.update(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", open(path, encoding="utf-8").read()))
+    return ["README.md:%d: %s is in no tool's --help" % (n, o) for n, o in documented_options(readme) if o not in known]
+
+
 def scratch_tree(repo, build, fixtures, domain):
     scratch = tempfile.mkdtemp(prefix="helix-readme-")
     root = os.path.join(scratch, "repo")
@@ -115,6 +169,9 @@ def main():
     parser.add_argument("--keep", action="store_true", help="keep the scratch folder")
     args = parser.parse_args()
     readme = args.readme or os.path.join(args.repo, "README.md")
+    stale = undocumented_in_help(readme, args.build, args.repo)
+    for problem in stale:
+        print(problem)
     scratch, root = scratch_tree(args.repo, args.build, args.fixtures, args.domain)
     env = dict(os.environ, HOME=os.path.join(scratch, "home"))
     failures = 0
@@ -139,8 +196,9 @@ def main():
     finally:
         if not args.keep:
             shutil.rmtree(scratch, ignore_errors=True)
-    print("readme_commands: %d commands in README.md's sh blocks, %d failing blocks" % (commands, failures))
-    return 1 if failures or commands == 0 else 0
+    print("readme_commands: %d options named, %d in no --help; %d commands in README.md's sh blocks, %d failing blocks"
+          % (len(documented_options(readme)), len(stale), commands, failures))
+    return 1 if failures or stale or commands == 0 else 0
 
 
 if __name__ == "__main__":
