@@ -2,7 +2,8 @@
 add_library(helix_config STATIC
   config/yaml_reader.cpp
   config/robot_model_loader.cpp
-  config/daemon_config.cpp)
+  config/daemon_config.cpp
+  config/trajectory_csv.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)

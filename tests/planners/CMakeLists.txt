@@ -21,3 +21,9 @@ helix_add_test(test_jerk_limited_trajectory
 helix_add_test(test_franka_signal_check
   SOURCES test_franka_signal_check.cpp
   LIBS helix::planners helix::config)
+helix_add_test(test_joint_trajectory
+  SOURCES test_joint_trajectory.cpp
+  LIBS helix::planners helix::config)
+helix_add_test(test_linear_path
+  SOURCES test_linear_path.cpp
+  LIBS helix::planners)

@@ -24,3 +24,5 @@ add_dependencies(log_file_test helixd)
 if(TARGET bench_loop)
   add_test(NAME bench_loop_smoke COMMAND bench_loop --seconds 2)
 endif()
+# The trajectory file of helixctl run-trajectory (runtime/config/trajectory_csv).
+helix_add_test(trajectory_csv_test SOURCES test_trajectory_csv.cpp LIBS helix::config)
