@@ -39,3 +39,9 @@ target_compile_definitions(bench_qp_step PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT
 add_executable(bench_otg bench_otg.cpp)
 target_link_libraries(bench_otg PRIVATE helix::planners helix::config benchmark::benchmark)
 target_compile_definitions(bench_otg PRIVATE HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Waypoint trajectories and the straight line: a tick's sample (p50, p99, max) and the set-up
+# (an untimed 256-waypoint plan, its check). No KDL peer.
+add_executable(bench_trajectory bench_trajectory.cpp)
+target_link_libraries(bench_trajectory PRIVATE helix::planners helix::config benchmark::benchmark)
+target_compile_definitions(bench_trajectory PRIVATE HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
