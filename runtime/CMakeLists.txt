@@ -7,7 +7,7 @@ add_library(helix_config STATIC
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
-target_link_libraries(helix_config PUBLIC helix::kinematics helix::io yaml-cpp)
+target_link_libraries(helix_config PUBLIC helix::kinematics helix::planners helix::io yaml-cpp)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)

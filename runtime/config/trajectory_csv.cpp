@@ -109,6 +109,7 @@ double parse_cell(const std::string& file, int line, const std::string& column, 
 TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints) {
   const std::string text = io::read_text_file(file, kMaxTrajectoryFileBytes, "a trajectory file");
   TrajectoryCsv out;
+  out.file = file;
   Layout layout;
   bool have_header = false;
   int line = 0;

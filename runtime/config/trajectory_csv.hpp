@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "helix/input_error.hpp"
+#include "helix/planners/joint_trajectory.hpp"
+
 namespace helix::config {
 
 inline constexpr int kMaxTrajectoryRows = 256;  // JointTrajectory's capacity
@@ -28,6 +31,7 @@ struct TrajectoryCsvRow {
 };
 
 struct TrajectoryCsv {
+  std::string file;
   int joint_count = 0;
   bool timed = false;
   bool has_velocities = false;
@@ -37,5 +41,27 @@ struct TrajectoryCsv {
 
 // expected_joints > 0: the header must have exactly that many joints (the arm's).
 TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints = 0);
+
+// The rows as the waypoints of `out` (cleared first); row k is waypoint k, so a refusal's
+// segment k names the file's line rows[k].line. Throws InputError when the file's joint count
+// is not N.
+template <int N, int MaxPoints>
+void to_waypoints(const TrajectoryCsv& csv, JointTrajectory<N, MaxPoints>& out) {
+  if (csv.joint_count != N) {
+    throw InputError(csv.file, 1, "q" + std::to_string(csv.joint_count),
+                     "the file has " + std::to_string(csv.joint_count) + " joints; the arm has " + std::to_string(N));
+  }
+  out.clear();
+  for (const TrajectoryCsvRow& row : csv.rows) {
+    JointWaypoint<N> w;
+    w.q = Eigen::Map<const Eigen::Matrix<double, N, 1>>(row.q.data());
+    if (csv.has_velocities) w.dq = Eigen::Map<const Eigen::Matrix<double, N, 1>>(row.dq.data());
+    if (csv.has_accelerations) w.ddq = Eigen::Map<const Eigen::Matrix<double, N, 1>>(row.ddq.data());
+    if (csv.timed) w.time_from_start_s = row.t_s;
+    if (out.push_back(w) != TrajectoryStatus::kOk) {
+      throw InputError(csv.file, row.line, "row", "more than " + std::to_string(MaxPoints) + " waypoints");
+    }
+  }
+}
 
 }  // namespace helix::config

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
+#include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
 #include "temp_file.hpp"
 
@@ -111,6 +113,48 @@ TEST(TrajectoryCsv, BadInputNamesLineAndColumn) {
     EXPECT_EQ(f.line, c.line) << c.text << f.message;
     EXPECT_EQ(f.field, c.field) << c.text << f.message;
   }
+}
+
+// From the file to a planned, checked trajectory on the Panda: a refusal's segment names the
+// file's line.
+TEST(TrajectoryCsv, ToWaypointsPlannedAndChecked) {
+  const ArmModel<7> model =
+      make_arm_model<7>(load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/panda-fci.yaml"));
+  const PlanningLimits<7> plan = planning_limits(model);
+  const OtgLimits<7> limits{plan.v_max_rad_s, *plan.a_max_rad_s2, *plan.j_max_rad_s3};
+  OtgState<7> start;
+  start.q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  auto tr = std::make_unique<JointTrajectory<7>>();
+  const std::string untimed =
+      "q1,q2,q3,q4,q5,q6,q7\n"
+      "0.1,-0.7,0,-2.3,0,1.6,0.8\n"
+      "0.2,-0.6,0.1,-2.2,0,1.7,0.8\n"
+      "0.3,-0.5,0.1,-2.0,0.1,1.8,0.9\n";
+  to_waypoints(read(untimed, 7), *tr);
+  ASSERT_EQ(tr->size(), 3);
+  ASSERT_TRUE(tr->plan(start, limits, model.q_min_rad, model.q_max_rad).ok());
+  EXPECT_TRUE(tr->check(limits, model.q_min_rad, model.q_max_rad, 0.001).ok());
+  EXPECT_NEAR(tr->at(tr->duration()).q(3), -2.0, 1e-9);
+
+  // Timed, quintic; the third row asks joint 4 for 1 rad in 0.1 s.
+  const TrajectoryCsv timed = read(
+      "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,ddq1,ddq2,ddq3,ddq4,ddq5,ddq6,ddq7\n"
+      "1.0,0,-0.785,0,-2.356,0,1.571,0.785,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+      "# a comment between rows\n"
+      "2.0,0.1,-0.785,0,-2.2,0,1.571,0.785,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+      "2.1,0.1,-0.785,0,-1.2,0,1.571,0.785,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n",
+      7);
+  to_waypoints(timed, *tr);
+  ASSERT_TRUE(tr->plan(start, limits, model.q_min_rad, model.q_max_rad).ok());
+  EXPECT_EQ(tr->interpolation(), TrajectoryInterpolation::kQuintic);
+  const TrajectoryResult r = tr->check(limits, model.q_min_rad, model.q_max_rad, 0.001);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.segment, 2);
+  EXPECT_EQ(r.joint, 3);
+  EXPECT_EQ(timed.rows[static_cast<size_t>(r.segment)].line, 5);
+
+  JointTrajectory<6> six;
+  EXPECT_THROW(to_waypoints(timed, six), InputError);
 }
 
 TEST(TrajectoryCsv, MissingFile) {
