@@ -327,6 +327,14 @@ TEST(JointTrajectory, UntimedPassesEveryWaypointWithoutFrankaViolations) {
     tr->clear();
     OtgState<7> start;
     for (int i = 0; i < 7; ++i) start.q(i) = p.q_min(i) + (p.q_max(i) - p.q_min(i)) * (0.2 + 0.6 * u(rng));
+    // Every other trajectory replaces a running motion: it starts moving.
+    const bool moving = trial % 2 == 1;
+    if (moving) {
+      for (int i = 0; i < 7; ++i) {
+        start.dq(i) = 0.3 * p.limits.v_max(i) * (2.0 * u(rng) - 1.0);
+        start.ddq(i) = 0.3 * p.limits.a_max(i) * (2.0 * u(rng) - 1.0);
+      }
+    }
     const int points = trial == 0 ? 256 : 2 + trial % 12;
     Vec7 q = start.q;
     // A drifting walk: consecutive steps often share a direction (the waypoints are passed
@@ -344,6 +352,11 @@ TEST(JointTrajectory, UntimedPassesEveryWaypointWithoutFrankaViolations) {
     const TrajectoryResult r = tr->plan(start, p.limits, p.q_min, p.q_max);
     ASSERT_TRUE(r.ok()) << what << " " << to_string(r.status) << " segment " << r.segment;
     ASSERT_GT(tr->duration(), 0.0) << what;
+    const OtgSample<7> first = tr->at(1e-12);
+    for (int i = 0; i < 7; ++i) {
+      ASSERT_NEAR(first.dq(i), start.dq(i), 1e-9) << what << " does not continue the start";
+      ASSERT_NEAR(first.ddq(i), start.ddq(i), 1e-6) << what << " does not continue the start";
+    }
     for (int k = 0; k < points; ++k) {
       const Vec7 x = tr->at(tr->waypoint_time(k)).q;
       const Vec7 before = tr->at(std::nextafter(tr->waypoint_time(k), 0.0)).q;
@@ -354,8 +367,8 @@ TEST(JointTrajectory, UntimedPassesEveryWaypointWithoutFrankaViolations) {
       if (k + 1 < points && !tr->waypoint_velocity(k).isZero()) ++with_speed;
     }
     FrankaSignalCheck<7> franka(p.limits.v_max, p.limits.a_max, p.limits.j_max, dt);
-    franka.reset(start.q);
-    franka.begin_motion();
+    franka.reset(start.q, start.dq, start.ddq);
+    if (!moving) franka.begin_motion();
     const long ticks = std::lround(std::ceil(tr->duration() / dt));
     for (long m = 1; m <= ticks; ++m) franka.push(tr->at(m * dt).q);
     franka.end_motion();
