@@ -38,7 +38,9 @@
 // last sample three ticks (the end must be at rest). It names the first failing segment
 // (segment k ends at waypoint k; segment 0 runs from the current state to the first
 // waypoint, so a failure there means the first waypoint is not reachable from the current
-// state within the limits) and joint.
+// state within the limits) and joint. It computes the differences itself rather than through
+// FrankaSignalCheck, which counts violating ticks but does not say which joint; the tests hold
+// the two to the same verdict on every trajectory they sample.
 //
 // at(t) is allocation-free, lock-free and deterministic; its cost is bounded by one
 // profile_of_duration per joint when t enters a new generator segment (the profile of the
