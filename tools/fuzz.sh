@@ -13,7 +13,7 @@ shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(fuzz_robot_model fuzz_daemon_config fuzz_script fuzz_pa1_files fuzz_pose_point_files
-           fuzz_batch_lines fuzz_request_validation)
+           fuzz_batch_lines fuzz_request_validation fuzz_trajectory_csv)
 fi
 
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"

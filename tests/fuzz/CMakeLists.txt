@@ -3,7 +3,7 @@
 # a CTest test through the target's LLVMFuzzerTestOneInput.
 set(HELIX_FUZZ_TARGETS
   fuzz_robot_model fuzz_daemon_config fuzz_script fuzz_pa1_files fuzz_pose_point_files
-  fuzz_batch_lines fuzz_request_validation)
+  fuzz_batch_lines fuzz_request_validation fuzz_trajectory_csv)
 
 function(helix_fuzz_target name)
   set(sources ${name}.cpp)

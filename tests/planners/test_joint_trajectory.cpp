@@ -444,6 +444,10 @@ TEST(JointTrajectory, BadInput) {
   EXPECT_EQ(tr->plan(start, p.limits, p.q_min, p.q_max).status, TrajectoryStatus::kNonFiniteInput);
   EXPECT_EQ(tr->check(p.limits, p.q_min, p.q_max, 0.001).status, TrajectoryStatus::kNotPlanned);
   tr->clear();
+  tr->push_back(point(q, 1e300));
+  ASSERT_TRUE(tr->plan(start, p.limits, p.q_min, p.q_max).ok());
+  EXPECT_EQ(tr->check(p.limits, p.q_min, p.q_max, 0.001).status, TrajectoryStatus::kTooLong);
+  tr->clear();
   for (int k = 0; k < Trajectory::kMaxPoints; ++k) ASSERT_EQ(tr->push_back(point(q, 1.0 + k)), TrajectoryStatus::kOk);
   EXPECT_EQ(tr->push_back(point(q, 1000.0)), TrajectoryStatus::kTooManyWaypoints);
 }

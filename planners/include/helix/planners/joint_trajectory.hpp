@@ -75,6 +75,7 @@ enum class TrajectoryStatus : std::uint8_t {
   kAccelerationLimitExceeded,
   kJerkLimitExceeded,
   kEndNotAtRest,              // holding the last sample breaks a check
+  kTooLong,                   // more than kMaxCheckTicks command periods to check
   kNoProfile,                 // the generator found no motion (a numerical failure)
   kNotPlanned,                // check() or at() before a successful plan()
 };
@@ -96,6 +97,7 @@ inline const char* to_string(TrajectoryStatus status) {
     case TrajectoryStatus::kAccelerationLimitExceeded: return "acceleration_limit_exceeded";
     case TrajectoryStatus::kJerkLimitExceeded: return "jerk_limit_exceeded";
     case TrajectoryStatus::kEndNotAtRest: return "end_not_at_rest";
+    case TrajectoryStatus::kTooLong: return "too_long";
     case TrajectoryStatus::kNoProfile: return "no_profile";
     case TrajectoryStatus::kNotPlanned: return "not_planned";
   }
@@ -132,6 +134,9 @@ class JointTrajectory {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
   static constexpr int kMaxPoints = MaxPoints;
+  // check() refuses a trajectory of more ticks (about 28 h at 1 kHz; a check takes about
+  // 0.1 us a tick): a time_from_start of 1e300 must not keep it busy for ever.
+  static constexpr double kMaxCheckTicks = 1e8;
 
   void clear() {
     count_ = 0;
@@ -212,6 +217,7 @@ class JointTrajectory {
     if (!(dt > 0.0) || !std::isfinite(dt)) return fail(TrajectoryStatus::kInvalidLimits);
     constexpr double kTolerance = 1.0 + 1e-9;
     const double T = duration();
+    if (!(T / dt <= kMaxCheckTicks)) return fail(TrajectoryStatus::kTooLong, count_ - 1, -1, T / dt, kMaxCheckTicks);
     const long ticks = static_cast<long>(std::ceil(T / dt - 1e-9));
     Vec q_prev = start_.q;
     Vec dq_prev = start_.dq - 0.5 * dt * start_.ddq;  // (q(0) - q(-dt)) / dt at constant acceleration
