@@ -5,7 +5,8 @@ add_library(helix_config STATIC
   config/robot_model_writer.cpp
   config/urdf_model_loader.cpp
   config/model_source.cpp
-  config/daemon_config.cpp)
+  config/daemon_config.cpp
+  config/trajectory_csv.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
@@ -13,7 +14,7 @@ target_include_directories(helix_config PUBLIC
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 target_include_directories(helix_config PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(helix_config PUBLIC helix::kinematics helix::io yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_link_libraries(helix_config PUBLIC helix::kinematics helix::planners helix::io yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)

@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "config/model_source.hpp"
 #include "config/robot_model_writer.hpp"
-#include "helix/calibration/atomic_file.hpp"
+#include "helix/io/atomic_file.hpp"
 #include "helix/planners/arm_family.hpp"
 
 namespace helix::cli {
@@ -104,7 +104,8 @@ void import(const ImportOptions& o) {
     std::fputs(yaml.c_str(), stdout);
     return;
   }
-  calibration::write_file_atomically(o.out, yaml);
+  io::refuse_to_replace_inputs(o.out, {o.file}, "--out");
+  io::write_file_atomically(o.out, yaml);
   std::printf("wrote %s: %zu joints, %zu tools\n", o.out.c_str(), robot.joints.size(), robot.tools.size());
 }
 
