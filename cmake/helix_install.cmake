@@ -104,7 +104,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "helix maintainers <helix@localhost>" CACHE STRING "Maintainer field of the .deb")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6 (>= 2.35), libgcc-s1 (>= 3.0), libstdc++6 (>= 11), \
-libyaml-cpp0.7 (>= 0.7.0), libssl3 (>= 3.0.0), libtinyxml2-9 (>= 8.0.0)")
+libyaml-cpp0.7 (>= 0.7.0), libssl3 (>= 3.0.0), libtinyxml2-9 (>= 8.0.0), \
+liburdfdom-model3.0 (>= 3.0.1), libconsole-bridge1.0 (>= 1.0.1)")
 if(TARGET helix_dds)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libfastrtps2.9 (>= 2.9.1+ds), libfastcdr1 (>= 1.0.16)")
 endif()
@@ -112,5 +113,5 @@ endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-matplotlib")
 # What find_package(helix) needs to build against the installed headers and static libraries.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-  "cmake, libeigen3-dev, libyaml-cpp-dev, libboost-dev, libssl-dev, libtinyxml2-dev, libfastrtps-dev, libfastcdr-dev")
+  "cmake, libeigen3-dev, libyaml-cpp-dev, libboost-dev, libssl-dev, libtinyxml2-dev, liburdfdom-dev, libfastrtps-dev, libfastcdr-dev")
 include(CPack)

@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <numbers>
 
 #include "config/daemon_config.hpp"
+#include "config/model_source.hpp"
 #include "daemon/daemon.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "daemon_config_text.hpp"
 #include "runtime_test_support.hpp"
 #include "script/script.hpp"
 #include "temp_file.hpp"
@@ -28,10 +31,32 @@ const helix::testing::TempDir& scratch() {
   return dir;
 }
 
+using helix::testing::line_of;
+using helix::testing::with_line;
+
+// Each joint in the middle of its range (0 for a continuous joint), in degrees, as a list.
+std::string mid_range_deg(const std::string& urdf, const std::string& base, const std::string& tip) {
+  const RobotDescription robot = config::load_model({kUrdf + urdf, base, tip});
+  std::string list = "[";
+  for (const auto& j : robot.joints) {
+    const double q = j.continuous ? 0.0 : 0.5 * (j.q_min_rad + j.q_max_rad);
+    list += (list.size() > 1 ? ", " : "") + std::to_string(q * 180.0 / std::numbers::pi);
+  }
+  return list + "]";
+}
+
+// The shipped helixd.yaml (every setting given) on a URDF arm: its robot_model, tool and a
+// mid-range start.
+std::string with_urdf_arm(const std::string& robot_model, const std::string& tool, const std::string& initial_q_deg) {
+  std::string text = with_line("robot_model", robot_model);
+  text = with_line("tool", "tool: " + tool, text);
+  return with_line("initial_q_deg", "initial_q_deg: " + initial_q_deg, text);
+}
+
 std::string config_for(const std::string& urdf, const std::string& base, const std::string& tip,
-                       const std::string& tool, const std::string& extra = "") {
-  return "robot_model: {urdf: " + kUrdf + urdf + ", base_link: " + base + ", tip_link: " + tip +
-         "}\ntool: " + tool + "\n" + extra;
+                       const std::string& tool) {
+  return with_urdf_arm("robot_model: {urdf: " + kUrdf + urdf + ", base_link: " + base + ", tip_link: " + tip + "}",
+                       tool, mid_range_deg(urdf, base, tip));
 }
 
 InputError config_error(const std::string& text) {
@@ -47,10 +72,11 @@ InputError config_error(const std::string& text) {
 
 TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationAndJerkLimits) {
   const std::string file = scratch().write(
-      "ur5e.yaml", "robot_model:\n  urdf: " + kUrdf +
-                       "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
-                       "  limits:\n    acceleration_limit_deg_s2: [100, 100, 100, 200, 200, 300]\n"
-                       "    jerk_limit_rad_s3: [1000, 1000, 1000, 2000, 2000, 4000]\ntool: tool0\n");
+      "ur5e.yaml", with_urdf_arm("robot_model:\n  urdf: " + kUrdf +
+                                     "ur5e.urdf\n  base_link: base_link\n  tip_link: wrist_3_link\n"
+                                     "  limits:\n    acceleration_limit_deg_s2: [100, 100, 100, 200, 200, 300]\n"
+                                     "    jerk_limit_rad_s3: [1000, 1000, 1000, 2000, 2000, 4000]",
+                                 "tool0", "[0, 0, 0, 0, 0, 0]"));
   const config::DaemonConfig c = config::load_daemon_config(file);
   ASSERT_EQ(c.joint_count(), 6);
   EXPECT_EQ(c.robot.joints[0].name, "shoulder_pan_joint");
@@ -66,7 +92,6 @@ TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationAndJerkLimits) {
   EXPECT_EQ((*plan.j_max_rad_s3)(5), 4000.0);
   EXPECT_EQ(c.robot.joints[0].v_max_rad_s, 3.141592653589793);
   EXPECT_EQ(c.tool, "tool0");
-  // Mid-range start: 0 for every joint of the UR5e (+-2 pi), and 0 for a continuous joint.
   for (double q : c.sim_initial_q_rad) EXPECT_EQ(q, 0.0);
   const config::DaemonConfig g = config::load_daemon_config(
       scratch().write("gen3.yaml", config_for("gen3.urdf", "base_link", "bracelet_link", "tool_frame")));
@@ -75,33 +100,37 @@ TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationAndJerkLimits) {
 }
 
 TEST(UrdfDaemonConfig, BadRobotModelBlocksNameLineAndKey) {
-  InputError e = config_error("robot_model:\n  urdf: " + kUrdf +
-                              "ur5e.urdf\n  tip_link: wrist_3_link\n"
-                              "  limits: {acceleration_limit_rad_s2: [1, 2, 3]}\n");
-  EXPECT_EQ(e.line(), 4) << e.what();
+  const auto bad = [](const std::string& robot_model) {
+    return with_urdf_arm(robot_model, "tool0", "[0, 0, 0, 0, 0, 0]");
+  };
+  std::string text = bad("robot_model:\n  urdf: " + kUrdf +
+                         "ur5e.urdf\n  tip_link: wrist_3_link\n"
+                         "  limits: {acceleration_limit_rad_s2: [1, 2, 3]}");
+  InputError e = config_error(text);
+  EXPECT_EQ(e.line(), line_of(text, "limits")) << e.what();
   EXPECT_EQ(e.field(), "robot_model.limits.acceleration_limit_rad_s2") << e.what();
   EXPECT_NE(std::string(e.what()).find("expected 6 numbers, got 3"), std::string::npos) << e.what();
 
-  e = config_error("robot_model:\n  urdf: " + kUrdf +
-                   "ur5e.urdf\n  tip_link: wrist_3_link\n"
-                   "  limits:\n    jerk_limit_rad_s3: [1, 1, 1, 1, 0, 1]\n");
-  EXPECT_EQ(e.line(), 5) << e.what();
+  text = bad("robot_model:\n  urdf: " + kUrdf +
+             "ur5e.urdf\n  tip_link: wrist_3_link\n"
+             "  limits:\n    jerk_limit_rad_s3: [1, 1, 1, 1, 0, 1]");
+  e = config_error(text);
+  EXPECT_EQ(e.line(), line_of(text, "jerk_limit_rad_s3")) << e.what();
   EXPECT_NE(e.field().find("robot_model.limits.jerk_limit_rad_s3"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("must be positive"), std::string::npos) << e.what();
 
-  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, tip: wrist_3_link}\n");
+  e = config_error(bad("robot_model: {urdf: " + kUrdf + "ur5e.urdf, tip: wrist_3_link}"));
   EXPECT_EQ(e.field(), "robot_model.tip") << e.what();
   EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
 
-  e = config_error("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link}\n");
+  e = config_error(bad("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link}"));
   EXPECT_EQ(e.field(), "robot_model.tip_link") << e.what();
 
-  e = config_error("robot_model: {urdf: no-such.urdf, tip_link: x}\n");
+  e = config_error(bad("robot_model: {urdf: no-such.urdf, tip_link: x}"));
   EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
 
   // The URDF's own problems name the URDF file.
-  e = config_error("robot_model: {urdf: " + kUrdf +
-                   "ur5e.urdf, base_link: base_link, tip_link: wrist_9_link}\n");
+  e = config_error(bad("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link, tip_link: wrist_9_link}"));
   EXPECT_EQ(e.file(), kUrdf + "ur5e.urdf") << e.what();
   EXPECT_NE(std::string(e.what()).find("no link named 'wrist_9_link'"), std::string::npos) << e.what();
 }

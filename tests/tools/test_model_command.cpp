@@ -157,7 +157,7 @@ TEST(ModelCommand, EveryJointCountFromOneToEight) {
     eight += "  <link name=\"l" + std::to_string(i) + "\"/>\n  <joint name=\"j" + std::to_string(i) +
              "\" type=\"revolute\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
              std::to_string(i) + "\"/><origin xyz=\"0 0.1 0.2\" rpy=\"0.3 0 0\"/><axis xyz=\"0 0 1\"/>" +
-             "<limit lower=\"-1\" upper=\"1\" velocity=\"1\"/></joint>\n";
+             "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"10\"/></joint>\n";
   }
   const std::string file = scratch().write("eight.urdf", eight + "</robot>\n");
   for (const auto& [tip, q] :
@@ -176,7 +176,7 @@ TEST(ModelCommand, BadUrdfIsRefusedWithFileLineAndElement) {
       "zero_axis.urdf",
       "<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
       "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/>\n    <child link=\"b\"/>\n"
-      "    <axis xyz=\"0 0 0\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"1\"/>\n  "
+      "    <axis xyz=\"0 0 0\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"10\"/>\n  "
       "</joint>\n</robot>\n");
   const HelixRun r = helix("kin fk --model " + file + " --tip b 0");
   EXPECT_EQ(r.exit_code, 2);
