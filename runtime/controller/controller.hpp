@@ -7,6 +7,13 @@
 // a non-finite value anywhere: the arm is braked to rest and held, and the reason kept until
 // recover).
 //
+// Every motion begins from the commanded state (controller/commanded_state.hpp): a move taken
+// over mid-motion continues the command's position, velocity and acceleration. Whatever is not
+// a motion (hold, a failed or preempted motion without a successor, a fault while the arm still
+// answers) brakes to rest jerk-limited (controller/jerk_brake.hpp). A FrankaSignalCheck watches
+// the command stream as sent, with the model's published limits: signal_violations in the
+// status, 0 in normal operation.
+//
 // Lifecycle: the constructor is set-up (builds the model, the solvers and their workspaces;
 // may throw InputError); update() is real-time safe: fixed-size Eigen, no allocation, no lock,
 // no I/O, at most one IK or QP iteration per tick.
@@ -21,7 +28,11 @@
 #include "controller/motion_types.hpp"
 #include "controller/motion_variant.hpp"
 #include "controller/request_validation.hpp"
+#include "controller/commanded_state.hpp"
+#include "controller/jerk_brake.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/planners/franka_signal_check.hpp"
+#include "helix/planners/jerk_limited_trajectory.hpp"
 #include "loop/fixed_rate_loop.hpp"
 
 namespace helix::runtime {
@@ -63,6 +74,15 @@ class Controller {
   const JointVector<N>& measured_q() const { return q_meas_; }
   const JointVector<N>& commanded_q() const { return enforcer_.last_q(); }
   const JointVector<N>& commanded_dq() const { return enforcer_.last_dq(); }
+  // The state the next motion begins from (commanded_state.hpp).
+  OtgState<N> commanded_state() const;
+  // What the generators plan with: the model's limits less its margins, with the daemon's
+  // fractions, a little inside the enforcer's (its rounding tolerance).
+  const OtgLimits<N>& generator_limits() const { return otg_limits_; }
+  // Franka's checks on the stream sent to the arm (begun at start-up, reset where the command
+  // restarts from the measured pose).
+  const FrankaSignalCheck<N>& signal_check() const { return signal_check_; }
+  const LimitEnforcer<N>& enforcer() const { return enforcer_; }
   const ArmModel<N>& model() const { return model_; }
   const JointLimits<N>& limits() const { return enforcer_.limits(); }
   const ControllerTick& last_tick() const { return tick_; }
@@ -88,6 +108,9 @@ class Controller {
   MotionTick<N> motion_tick() const;
   void check_completion(const TickContext& context);
   void publish_status(const TickContext& context);
+  // The command restarts at rest at q (start-up, recover, after lost contact).
+  void restart_command_at(const JointVector<N>& q);
+  void brake_to_rest();  // from the commanded state
 
   [[gnu::format(printf, 2, 3)]] void enter_fault(const char* format, ...);
   void reply(uint32_t id, ReplyKind kind, const Reason* reason = nullptr);
@@ -109,6 +132,11 @@ class Controller {
   double reach_m_;  // the tool origin is never farther from the base (any q): goals beyond are refused
   int status_every_ticks_;
   int64_t stale_limit_ticks_;
+  OtgLimits<N> otg_limits_;
+  OtgState<N> state_now_;    // this tick's commanded state (motion_step)
+  JerkBrake<N> rest_;        // what the command does without an active motion
+  int64_t rest_ticks_ = 0;   // ticks into rest_
+  FrankaSignalCheck<N> signal_check_;
 
   ControllerState state_ = ControllerState::kIdle;
   Reason fault_reason_{};

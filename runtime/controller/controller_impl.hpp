@@ -15,6 +15,37 @@ namespace helix::runtime {
 
 namespace detail {
 
+// Relative reserve between the generators' limits and the enforcer's: a sampled trajectory at
+// exactly a limit computes its second and third backward differences to a few 1e-10 of it
+// (positions near 3 rad at 1 kHz).
+inline constexpr double kRoundingReserve = 1e-6;
+
+template <int N>
+OtgLimits<N> generator_limits(const ArmModel<N>& model, const config::DaemonConfig& config, const JointLimits<N>& l) {
+  const PlanningLimits<N> p = planning_limits(model);
+  OtgLimits<N> out;
+  out.v_max = (p.v_max_rad_s * config.velocity_fraction).cwiseMin(l.v_max_rad_s);
+  const bool model_acceleration = config.use_acceleration_limits && p.a_max_rad_s2.has_value();
+  out.a_max = model_acceleration ? JointVector<N>(*p.a_max_rad_s2 * config.acceleration_fraction)
+                                 : JointVector<N>::Constant(config.move_acceleration_rad_s2);
+  if (l.a_max_rad_s2) out.a_max = out.a_max.cwiseMin(*l.a_max_rad_s2);
+  // Without a jerk limit in the model: the acceleration reached in 10 ms.
+  out.j_max = p.j_max_rad_s3 ? *p.j_max_rad_s3 : JointVector<N>(out.a_max / 0.01);
+  if (l.j_max_rad_s3) out.j_max = out.j_max.cwiseMin(*l.j_max_rad_s3);
+  out.v_max *= 1.0 - kRoundingReserve;
+  out.a_max *= 1.0 - kRoundingReserve;
+  out.j_max *= 1.0 - kRoundingReserve;
+  return out;
+}
+
+// Franka's checks with the model's published limits (what the arm itself checks); a model
+// without acceleration or jerk limits is checked against the generators' own.
+template <int N>
+FrankaSignalCheck<N> make_signal_check(const ArmModel<N>& model, const OtgLimits<N>& otg, double dt) {
+  return FrankaSignalCheck<N>(model.v_max_rad_s, model.a_max_rad_s2 ? *model.a_max_rad_s2 : otg.a_max,
+                              model.j_max_rad_s3 ? *model.j_max_rad_s3 : otg.j_max, dt);
+}
+
 template <int N>
 ArmModel<N> inside_margin(ArmModel<N> model, double margin_rad) {
   model.q_min_rad.array() += margin_rad;
@@ -41,7 +72,9 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
       dt_(1.0 / config.rate_hz),
       reach_m_(reach_radius_m(model_)),
       status_every_ticks_(std::max(1, static_cast<int>(std::lround(config.rate_hz / config.status_rate_hz)))),
-      stale_limit_ticks_(std::max<int64_t>(1, std::llround(config.stale_state_timeout_s * config.rate_hz))) {
+      stale_limit_ticks_(std::max<int64_t>(1, std::llround(config.stale_state_timeout_s * config.rate_hz))),
+      otg_limits_(detail::generator_limits(model_, config, enforcer_.limits())),
+      signal_check_(detail::make_signal_check(model_, otg_limits_, dt_)) {
   if (backend.joint_count() != N) {
     throw InputError(config.source, 0, "backend",
                      "the arm backend has " + std::to_string(backend.joint_count()) +
@@ -97,8 +130,11 @@ int Controller<N>::update(const TickContext& context) {
     // While contact is lost nothing is sent: a driver that comes back (perhaps restarted at
     // another pose) holds where it is until this loop has its state and has resynced to it,
     // instead of running to a command computed for the old pose.
-    if (!lost_contact_ && backend_.write_command(command_sample_) == BackendStatus::kError) {
-      enter_fault("backend error: the arm refused the command");
+    if (!lost_contact_) {
+      signal_check_.push(q_cmd);
+      if (backend_.write_command(command_sample_) == BackendStatus::kError) {
+        enter_fault("backend error: the arm refused the command");
+      }
     }
     io_.publish_joint_command(command_sample_);
     check_completion(context);
@@ -146,7 +182,8 @@ void Controller<N>::read_arm(const TickContext& context) {
   for (int i = 0; i < N; ++i) q_meas_(i) = sample.q[static_cast<size_t>(i)];
   fresh_state_ = true;
   if (!initialised_) {
-    enforcer_.reset(q_meas_);  // the first command is where the arm is
+    restart_command_at(q_meas_);  // the first command is where the arm is
+    signal_check_.begin_motion();
     initialised_ = true;
   }
 }
@@ -163,7 +200,7 @@ void Controller<N>::guard_tracking() {
   // After contact was lost the arm may be anywhere (a driver restarted at another pose), and a
   // faulted command must never pull it back: the command starts again from where the arm is.
   if (state_ == ControllerState::kFault && (lost_contact_ || too_far)) {
-    enforcer_.reset(q_meas_);
+    restart_command_at(q_meas_);
     lost_contact_ = false;
   }
 }
@@ -197,7 +234,7 @@ void Controller<N>::handle_request(const MotionRequest& request) {
       fault_reason_ = Reason{};
       stale_ticks_ = 0;
       // Whatever the fault, motion starts again from the arm's measured pose, at rest.
-      enforcer_.reset(q_meas_);
+      restart_command_at(q_meas_);
       reply(request.id, ReplyKind::kCompleted);
     } else {
       reply_text(request.id, ReplyKind::kCompleted, "not in fault: nothing to recover");
@@ -259,14 +296,35 @@ void Controller<N>::start_active(const MotionRequest& request) {
 }
 
 template <int N>
+OtgState<N> Controller<N>::commanded_state() const {
+  return runtime::commanded_state<N>(enforcer_.last_q(), enforcer_.last_dq(), enforcer_.last_ddq(), dt_);
+}
+
+template <int N>
+void Controller<N>::restart_command_at(const JointVector<N>& q) {
+  enforcer_.reset(q);
+  signal_check_.reset(q);
+  rest_.hold(q);
+  rest_ticks_ = 0;
+}
+
+template <int N>
+void Controller<N>::brake_to_rest() {
+  rest_.plan(commanded_state(), otg_limits_);
+  rest_ticks_ = 0;
+}
+
+template <int N>
 MotionTick<N> Controller<N>::motion_tick() const {
-  return {enforcer_.last_q(), enforcer_.last_dq(), q_meas_, enforcer_.limits(), a_motion_, a_point_, dt_};
+  return {enforcer_.last_q(), enforcer_.last_dq(), state_now_, otg_limits_, q_meas_, enforcer_.limits(),
+          a_motion_,          a_point_,            dt_};
 }
 
 template <int N>
 JointVector<N> Controller<N>::motion_step() {
+  state_now_ = commanded_state();
   const MotionTick<N> t = motion_tick();
-  const auto to_rest = [&] { return brake<N>(t.q, t.dq, t.a_motion, t.dt).q_next; };
+  const auto to_rest = [&] { return rest_.q_at(static_cast<double>(++rest_ticks_) * dt_); };
   if (!active_) return to_rest();  // idle, holding, fault: to rest, stay
   Active& a = *active_;
   if (a.settling) return a.q_goal;
@@ -279,8 +337,10 @@ JointVector<N> Controller<N>::motion_step() {
       a.q_goal = q_next;
       a.settling = true;
       break;
-    case MotionStatus::kCompleted:
+    case MotionStatus::kCompleted:  // at rest at q_next
       finish_active(ReplyKind::kCompleted, nullptr);
+      rest_.hold(q_next);
+      rest_ticks_ = 0;
       break;
     case MotionStatus::kFailed:
       finish_active(ReplyKind::kFailed, why.data());
@@ -315,6 +375,12 @@ void Controller<N>::finish_active(ReplyKind kind, const char* reason_or_null) {
   if (reason_or_null != nullptr) detail::copy_reason(reason, reason_or_null);
   reply(active_->request.id, kind, &reason);
   const bool was_stop = active_->request.kind == RequestKind::kStop;
+  if (active_->settling) {
+    rest_.hold(active_->q_goal);
+    rest_ticks_ = 0;
+  } else {
+    brake_to_rest();
+  }
   active_.reset();
   if (state_ == ControllerState::kMoving) state_ = ControllerState::kIdle;
   if (was_stop && state_ != ControllerState::kFault) state_ = ControllerState::kHolding;
@@ -332,6 +398,7 @@ void Controller<N>::enter_fault(const char* format, ...) {
     set_reason(why, "fault: %s", fault_reason_.data());
     reply(active_->request.id, ReplyKind::kFailed, &why);
     active_.reset();
+    brake_to_rest();  // jerk-limited, where the arm still answers; nothing is sent where it does not
   }
   state_ = ControllerState::kFault;
 }
@@ -378,6 +445,7 @@ void Controller<N>::publish_status(const TickContext& context) {
   status_.distance_to_go = distance_to_go();
   status_.fault_reason = fault_reason_;
   status_.enforcer_cuts = enforcer_.cuts();
+  status_.signal_violations = static_cast<uint64_t>(signal_check_.counts().total());
   if (context.counters != nullptr) status_.loop = context.counters->statistics();
   io_.publish_status(status_);
 }

@@ -1,7 +1,8 @@
 // What every motion kind (joint move, pose move, point move, stop; one file each) shares:
-// the tick it is given and the status it returns. A motion is begun from a request and the
-// last command, then stepped once a tick: it proposes the next commanded q within the bounds
-// of the context (the limit enforcer still checks it) and says how it stands. The controller
+// the tick it is given and the status it returns. A motion is begun from a request, then
+// stepped once a tick from the commanded state (controller/commanded_state.hpp; its first step
+// plans from it): it proposes the next commanded q within the bounds of the context (the limit
+// enforcer still checks it) and says how it stands. The controller
 // holds the active one in a std::variant (controller/motion_variant.hpp): a new kind is a new
 // file and one entry there. Real-time safe: no allocation, no I/O.
 #pragma once
@@ -11,6 +12,7 @@
 #include "controller/limit_enforcer.hpp"
 #include "controller/motion_types.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/planners/jerk_limited_trajectory.hpp"
 
 namespace helix::runtime {
 
@@ -25,7 +27,9 @@ enum class MotionStatus : uint8_t {
 template <int N>
 struct MotionTick {
   const JointVector<N>& q;         // the last command
-  const JointVector<N>& dq;        // its velocity
+  const JointVector<N>& dq;        // its velocity (backward difference)
+  const OtgState<N>& state;        // the commanded state a motion begins from (commanded_state.hpp)
+  const OtgLimits<N>& otg;         // velocity, acceleration and jerk limits the generators plan with
   const JointVector<N>& q_meas;    // the arm's measured q this tick
   const JointLimits<N>& limits;    // the enforcer's
   const JointVector<N>& a_motion;  // accelerations the generators plan with

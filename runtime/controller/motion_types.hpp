@@ -87,6 +87,10 @@ struct ControllerStatus {
   Reason fault_reason{};
   uint64_t enforcer_cuts = 0;      // commands the limit enforcer changed so far (0 in normal runs)
   LoopStatistics loop;
+  // Ticks of the command stream sent to the arm that Franka's own checks would refuse
+  // (backward-difference velocity, acceleration or jerk beyond the model's published limits,
+  // or a motion begun while not at rest; helix FrankaSignalCheck). 0 in normal runs.
+  uint64_t signal_violations = 0;
 };
 
 }  // namespace helix::runtime

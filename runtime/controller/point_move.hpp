@@ -2,7 +2,6 @@
 // inside a per-tick box built from the limits and the last command.
 #pragma once
 
-#include "controller/joint_motion.hpp"
 #include "controller/motion.hpp"
 #include "controller/point_motion.hpp"
 

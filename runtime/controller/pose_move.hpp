@@ -1,11 +1,14 @@
-// move_pose: IK to the target pose, one iteration a tick while the arm holds (braking to rest
-// if it was moving), then a joint move to the solution.
+// move_pose: IK to the target pose, one iteration a tick while the command brakes to rest
+// jerk-limited (jerk_brake.hpp, if it was moving), then a joint move (the jerk-limited
+// generator) to the solution from the commanded state, starting on the tick IK converges (the
+// first one with the closed-form solution).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "config/daemon_config.hpp"
-#include "controller/joint_motion.hpp"
+#include "controller/jerk_brake.hpp"
 #include "controller/joint_move.hpp"
 #include "controller/motion.hpp"
 #include "controller/motion_names.hpp"
@@ -30,9 +33,9 @@ class PoseMove {
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {
     if (joint_) return joint_->step(t, q_next, why);
+    if (brake_ticks_ == 0) brake_.plan(t.state, t.otg);
     const IkStatus status = ik_step(solver_);
     const IkResult<N>& result = ik_result(solver_);
-    q_next = brake<N>(t.q, t.dq, t.a_motion, t.dt).q_next;  // stay put while solving
     if (status == IkStatus::kConverged) {
       const bool inside = (result.q.array() >= t.limits.q_min_rad.array()).all() &&
                           (result.q.array() <= t.limits.q_max_rad.array()).all();
@@ -42,12 +45,16 @@ class PoseMove {
         return MotionStatus::kFailed;
       }
       joint_.emplace(result.q, speed_scale_);
-    } else if (status != IkStatus::kRunning) {
+      return joint_->step(t, q_next, why);
+    }
+    if (status != IkStatus::kRunning) {
       set_reason(why, "IK (%s) %s after %d iterations (position error %.3g m, rotation error %.3g rad)",
                  to_string(method_), to_string(status), result.iterations, result.position_error_m,
                  result.orientation_error_rad);
       return MotionStatus::kFailed;
     }
+    ++brake_ticks_;
+    q_next = brake_.q_at(static_cast<double>(brake_ticks_) * t.dt);  // stay put while solving
     return MotionStatus::kRunning;
   }
 
@@ -76,6 +83,8 @@ class PoseMove {
   IkMethod method_;
   double speed_scale_;
   IkSolver<N> solver_;
+  JerkBrake<N> brake_;                 // while solving
+  int64_t brake_ticks_ = 0;
   std::optional<JointMove<N>> joint_;  // once solved
 };
 

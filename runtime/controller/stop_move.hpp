@@ -1,7 +1,10 @@
-// stop: brake to rest from the current command; completed at rest (the controller then holds).
+// stop: time-optimal jerk-limited braking from the commanded state (jerk_brake.hpp: each joint
+// in its own shortest time); completed at rest (the controller then holds).
 #pragma once
 
-#include "controller/joint_motion.hpp"
+#include <cstdint>
+
+#include "controller/jerk_brake.hpp"
 #include "controller/motion.hpp"
 
 namespace helix::runtime {
@@ -10,12 +13,18 @@ template <int N>
 class StopMove {
  public:
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason&) {
-    const JointStep<N> s = brake<N>(t.q, t.dq, t.a_motion, t.dt);
-    q_next = s.q_next;
-    return s.arrived ? MotionStatus::kCompleted : MotionStatus::kRunning;
+    if (ticks_ == 0) brake_.plan(t.state, t.otg);
+    ++ticks_;
+    const double time_s = static_cast<double>(ticks_) * t.dt;
+    q_next = brake_.q_at(time_s);
+    return time_s >= brake_.duration_s() ? MotionStatus::kCompleted : MotionStatus::kRunning;
   }
 
   double distance_to_go(const JointVector<N>&, const JointVector<N>& dq_cmd) const { return dq_cmd.norm(); }
+
+ private:
+  JerkBrake<N> brake_;
+  int64_t ticks_ = 0;
 };
 
 }  // namespace helix::runtime

@@ -14,7 +14,7 @@ endif()
 helix_add_test(runtime_core_test
   SOURCES latency_histogram_test.cpp fixed_rate_loop_test.cpp limit_enforcer_test.cpp daemon_config_test.cpp
   LIBS helix::runtime)
-helix_add_test(controller_test SOURCES controller_test.cpp script_test.cpp LIBS helix::runtime)
+helix_add_test(controller_test SOURCES controller_test.cpp controller_signal_test.cpp script_test.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)
 if(TARGET bench_loop)
   add_test(NAME bench_loop_smoke COMMAND bench_loop --seconds 2)
