@@ -82,6 +82,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   out.dropped_samples(counters.dropped_samples);
   out.rejected_requests(counters.rejected_requests);
   out.refused_requests(counters.refused_requests);
+  out.signal_violations(in.signal_violations);
 }
 
 void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters) {
@@ -95,6 +96,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   out.distance_to_go = in.distance_to_go();
   set_reason(out.fault_reason, in.fault_reason().c_str());
   out.enforcer_cuts = in.enforcer_cuts();
+  out.signal_violations = in.signal_violations();
   const msg::LoopStatistics& loop = in.loop();
   out.loop.ticks = loop.ticks();
   out.loop.overruns = loop.overruns();

@@ -151,6 +151,8 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   r = run_command(daemon.ctl("status"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("enforcer cuts 0\n"), std::string::npos) << r.output;
+  // And the stream sent to the arm passed Franka's own checks at every tick.
+  EXPECT_NE(r.output.find("signal violations 0\n"), std::string::npos) << r.output;
   r = run_command(daemon.ctl("--no-wait move-joints --deg 0 0 0 -90 0 90 0"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("accepted"), std::string::npos) << r.output;

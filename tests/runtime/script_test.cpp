@@ -89,6 +89,21 @@ TEST(Helixd, DemoScriptCompletesEveryRequestWithAByteIdenticalLog) {
   EXPECT_NE(a.find("\n19999,19.999000,"), std::string::npos);
 }
 
+// helixd's summary on the FCI profiles: the stream it sent passed Franka's checks, uncut.
+TEST(Helixd, DemoScriptOnTheFciProfilesSendsNothingFrankaWouldRefuse) {
+  for (const std::string model : {"panda-fci.yaml", "fr3.yaml"}) {
+    std::string config = read_file(kSource + "/config/helixd.yaml");
+    const size_t at = config.find("robot_model: panda.yaml");
+    ASSERT_NE(at, std::string::npos);
+    config.replace(at, std::string("robot_model: panda.yaml").size(), "robot_model: " + kSource + "/config/" + model);
+    const std::string file = temp_path("helixd-" + model);
+    std::ofstream(file) << config;
+    EXPECT_EQ(run_helixd("--config " + file + " --sim-time --script " + kDemo + " --ticks 20000"), 0) << model;
+    const std::string out = read_file(temp_path("helixd.out"));
+    EXPECT_NE(out.find("helixd: enforcer cuts 0, signal violations 0\n"), std::string::npos) << model << "\n" << out;
+  }
+}
+
 TEST(Helixd, BadConfigIsRefusedWithFileLineAndKey) {
   const std::string file = temp_path("bad_helixd.yaml");
   std::ofstream(file) << "rate_hz: 1000\nrobot_model: " << kSource << "/config/panda.yaml\nbackend: robot\n";

@@ -299,6 +299,7 @@ int show_status(const Options& o) {
   std::printf("distance to go %.6f\n", s.distance_to_go);
   std::printf("fault reason %s\n", fault.empty() ? "-" : fault.c_str());
   std::printf("enforcer cuts %llu\n", static_cast<unsigned long long>(s.enforcer_cuts));
+  std::printf("signal violations %llu\n", static_cast<unsigned long long>(s.signal_violations));
   std::printf("ticks %llu overruns %llu\n", static_cast<unsigned long long>(s.loop.ticks),
               static_cast<unsigned long long>(s.loop.overruns));
   std::printf("log rows dropped %llu\n", static_cast<unsigned long long>(s.loop.log_records_dropped));

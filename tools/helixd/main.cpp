@@ -75,6 +75,10 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
                 r->reply.reason[0] != '\0' ? ": " : "", r->reply.reason.data());
     if (r->reply.kind != ReplyKind::kCompleted) ++unfinished;
   }
+  // The last status published (at the status rate: it may be a few ticks old).
+  std::printf("helixd: enforcer cuts %llu, signal violations %llu\n",
+              static_cast<unsigned long long>(io.last_status().enforcer_cuts),
+              static_cast<unsigned long long>(io.last_status().signal_violations));
   if (status != 0) std::printf("helixd: ended in fault: %s\n", io.last_status().fault_reason.data());
   if (unfinished > 0) {
     std::printf("helixd: %d of %zu requests did not complete\n", unfinished, io.entries().size());
