@@ -126,8 +126,6 @@ class Controller {
   ArmModel<N> model_;
   ArmModel<N> model_inside_margin_;  // the same arm with the enforcer's position band: what IK and QP see
   LimitEnforcer<N> enforcer_;
-  JointVector<N> a_motion_;  // accelerations the generators plan with
-  JointVector<N> a_point_;   // move_point's per-tick acceleration box
   double dt_;
   double reach_m_;  // the tool origin is never farther from the base (any q): goals beyond are refused
   int status_every_ticks_;

@@ -80,17 +80,6 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
                      "the arm backend has " + std::to_string(backend.joint_count()) +
                          " joints, the robot model " + std::to_string(N));
   }
-  const JointLimits<N>& l = enforcer_.limits();
-  // With acceleration limits the generators plan with half of them: the discrete-time end of a
-  // ramp (one last step, then rest) needs up to twice the planned deceleration, and it must
-  // stay inside what the enforcer allows, or the enforcer would overshoot the target.
-  a_motion_ = l.a_max_rad_s2 ? JointVector<N>(0.5 * *l.a_max_rad_s2)
-                             : JointVector<N>::Constant(config.move_acceleration_rad_s2);
-  // move_point's QP box bounds each tick's velocity change directly, so it may use (nearly)
-  // the whole limit (the 1% keeps the command's rounding clear of the enforcer's threshold);
-  // it plans its braking with a_motion_, and the box's 2x covers the curvature of the path.
-  // Without model limits the same ratio: braking at move_acceleration, the box at twice that.
-  a_point_ = 0.99 * (l.a_max_rad_s2 ? *l.a_max_rad_s2 : JointVector<N>(2.0 * a_motion_));
   q_meas_.setZero();
 }
 
@@ -316,8 +305,7 @@ void Controller<N>::brake_to_rest() {
 
 template <int N>
 MotionTick<N> Controller<N>::motion_tick() const {
-  return {enforcer_.last_q(), enforcer_.last_dq(), state_now_, otg_limits_, q_meas_, enforcer_.limits(),
-          a_motion_,          a_point_,            dt_};
+  return {enforcer_.last_q(), enforcer_.last_dq(), state_now_, otg_limits_, q_meas_, enforcer_.limits(), dt_};
 }
 
 template <int N>

@@ -32,8 +32,6 @@ struct MotionTick {
   const OtgLimits<N>& otg;         // velocity, acceleration and jerk limits the generators plan with
   const JointVector<N>& q_meas;    // the arm's measured q this tick
   const JointLimits<N>& limits;    // the enforcer's
-  const JointVector<N>& a_motion;  // accelerations the generators plan with
-  const JointVector<N>& a_point;   // move_point's per-tick acceleration box
   double dt;
 };
 

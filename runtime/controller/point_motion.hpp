@@ -1,26 +1,35 @@
 // move_point: the tool tip toward p_goal by one chapter 3 QP step per tick (seed 3.6-3.9,
-// planners' ToolTipController), with the per-tick velocity and acceleration limits as the QP's
-// box bounds, keep_axis and walls as requested. The controller runs on the arm with the
-// enforcer's position band, and its box holds the enforcer's velocity and acceleration limits
-// around the last COMMANDED step, so its iterates are commands the enforcer passes unchanged;
-// should the enforcer change one anyway, the planner continues from the command (resync).
-// Walls ahead are braked for like the goal: the QP sees a wall one step ahead only.
+// planners' ToolTipController), keep_axis and walls as requested, inside a per-tick box of
+// joint steps (point_step_box.hpp) that keeps the command stream's backward-difference
+// velocity, acceleration and jerk inside the limits and lets every joint still brake,
+// jerk-limited, within its share of the remaining path. The controller runs on the arm with the
+// enforcer's position band, and the box is built around the last COMMANDED step, so its
+// iterates are commands the enforcer passes unchanged; should the enforcer change one anyway,
+// the planner continues from the command (resync).
 //
-// The approach decelerates: the QP's step is the whole remaining error, so without more it
-// would cruise into the 3 mm tolerance sphere and stop dead in one tick. Here each joint's
-// per-tick bound is also the speed from which it can still stop (at the planning acceleration)
-// within its share of the remaining path, and the planner is asked for the exact goal
-// (tolerance 0): this class declares convergence itself, once the tip is within the tolerance
-// (and the axis, with keep_axis) AND the last step is slow enough to stop in one tick.
+// The approach decelerates: joint i moving |step_i| a tick while the tip moves s a tick has
+// about |step_i| * (distance / s) still to go, and that is its travel in the box (a wall ahead
+// is a place to stop at too: the QP sees a wall one step ahead only, so the approach brakes for
+// the nearest wall as for the goal; a joint's position limit likewise). The planner is asked
+// for the exact goal (tolerance 0); once the tip is within the tolerance (and the axis, with
+// keep_axis) the command brakes to rest jerk-limited (jerk_brake.hpp) and the move has arrived
+// where that brake ends. When the box holds no step the planner accepts (an infeasible QP, a
+// stall, the iteration budget), the command takes that tick's step of the same brake and the
+// planner tries again the next tick; the verdict comes at rest.
 // Real-time safe after construction.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <span>
 
 #include "config/daemon_config.hpp"
+#include "controller/jerk_brake.hpp"
+#include "controller/motion.hpp"
 #include "controller/motion_types.hpp"
+#include "controller/point_step_box.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
@@ -52,71 +61,57 @@ class PointMotion {
     wall_approach_m_ = 0.0;
     braking_ticks_ = 0;
     resyncs_ = 0;
+    phase_ = Phase::kReaching;
   }
 
-  // One QP step within dq_lower <= dq <= dq_upper (per tick, rad: the velocity limits, the
-  // acceleration limits around the last commanded step, the position limits), further limited
-  // so that every joint can still brake at brake_dt2 (planning deceleration times dt^2) within
-  // its share of the remaining path. q and step_prev are the last COMMAND and its step
-  // (velocity times dt): the planner continues from what was sent, not from its own iterate.
-  // ramp_dt2 is the acceleration bound of the box (times dt^2). When the box holds no step the
-  // planner accepts (an infeasible QP, a stall, the iteration budget), the command brakes along
-  // its previous direction, as a stop would; the verdict comes once it is at rest.
-  PointStepStatus step(const JointVector<N>& q, const JointVector<N>& step_prev, const JointVector<N>& ramp_dt2,
-                       const JointVector<N>& brake_dt2, JointVector<N> dq_lower, JointVector<N> dq_upper,
-                       JointVector<N>& q_next, Reason& reason) {
+  // One tick: the next command from the last one (t.q, its backward differences t.dq and
+  // t.state.ddq) within `limits` (the generators' limits, velocity scaled by speed_scale).
+  PointStepStatus step(const MotionTick<N>& t, const OtgLimits<N>& limits, JointVector<N>& q_next, Reason& reason) {
+    if (phase_ != Phase::kReaching) return brake_step(t, q_next);
     ReachStatus status = start_status_;
-    const double ratio = (step_prev.cwiseAbs().array() / ramp_dt2.array()).maxCoeff();
-    JointVector<N> fallback = ratio > 1.0 ? JointVector<N>(step_prev * (1.0 - 1.0 / ratio)) : JointVector<N>::Zero();
-    fallback = fallback.cwiseMax(dq_lower).cwiseMin(dq_upper);
-    const bool moving = ratio > 1.0;
-    if (status == ReachStatus::kRunning) {
-      if ((controller_.state().q.array() != q.array()).any()) {
-        controller_.resync(q);
-        ++resyncs_;
-      }
-      limit_for_braking(step_prev, brake_dt2, dq_lower, dq_upper);
-      tip_before_ = controller_.state().tip;
-      const double wall_before_m = controller_.state().min_wall_distance;
-      status = controller_.step(dq_lower, dq_upper, fallback);
-      last_tip_step_m_ = (controller_.state().tip - tip_before_).norm();
-      wall_approach_m_ = std::isfinite(wall_before_m) ? wall_before_m - controller_.state().min_wall_distance : 0.0;
-    }
     start_status_ = ReachStatus::kRunning;
     if (status == ReachStatus::kInvalidInput || status == ReachStatus::kStartViolatesWall) {
-      q_next = q;
-    } else if (status == ReachStatus::kRunning || status == ReachStatus::kConverged) {
-      q_next = controller_.state().q;
-    } else if (moving) {
-      // No step in the box: brake, and decide at rest.
-      q_next = q + fallback;
-      ++braking_ticks_;
-      return PointStepStatus::kRunning;
-    } else {
-      q_next = q;
+      q_next = t.q;
+      return fail(status, reason);
     }
-    const bool stoppable = ((q_next - q).cwiseAbs().array() <= brake_dt2.array() * (1.0 + 1e-9)).all();
+    if ((controller_.state().q.array() != t.q.array()).any()) {
+      controller_.resync(t.q);
+      ++resyncs_;
+    }
+    if (within_tolerance()) return begin_brake(t, q_next);
+    JointVector<N> up, down;
+    travel(t, up, down);
+    const StepBox<N> box = jerk_limited_step_box<N>(t.q, t.dq, t.state.ddq, up, down, t.limits.q_min_rad,
+                                                    t.limits.q_max_rad, limits, t.dt);
+    // The line search backtracks toward a step inside the box: the jerk-limited brake's.
+    brake_.plan(t.state, t.otg);
+    const JointVector<N> fallback = (brake_.q_at(t.dt) - t.q).cwiseMax(box.lower).cwiseMin(box.upper);
+    tip_before_ = controller_.state().tip;
+    const double wall_before_m = controller_.state().min_wall_distance;
+    status = controller_.step(box.lower, box.upper, fallback);
+    last_tip_step_m_ = (controller_.state().tip - tip_before_).norm();
+    wall_approach_m_ = std::isfinite(wall_before_m) ? wall_before_m - controller_.state().min_wall_distance : 0.0;
     switch (status) {
       case ReachStatus::kRunning:
       case ReachStatus::kConverged:
-        return within_tolerance() && stoppable ? PointStepStatus::kConverged : PointStepStatus::kRunning;
+        q_next = controller_.state().q;
+        return PointStepStatus::kRunning;
       case ReachStatus::kStalled:
       case ReachStatus::kJointLimit:
       case ReachStatus::kMaxIterations:
         // The exact goal is not reachable, but the tolerance was: that is success.
-        if (within_tolerance()) return PointStepStatus::kConverged;
+        if (within_tolerance()) return begin_brake(t, q_next);
         [[fallthrough]];
-      default: {
-        const double past_wall_m = std::max(0.0, -controller_.state().min_wall_distance);
-        if (past_wall_m > 0.0) {
-          set_reason(reason, "move_point: %s after %d QP steps (tip %.4g m from the goal, %.3g m past a wall)",
-                     to_string(status), controller_.iterations(), controller_.state().distance_to_goal, past_wall_m);
-        } else {
-          set_reason(reason, "move_point: %s after %d QP steps (tip %.4g m from the goal)", to_string(status),
-                     controller_.iterations(), controller_.state().distance_to_goal);
+      default:
+        // No step in the box (an infeasible QP at a wall, a stall): brake this tick, jerk-
+        // limited, and try again the next; the verdict comes at rest.
+        if (brake_.duration_s() > 0.0) {
+          q_next = t.q + fallback;
+          ++braking_ticks_;
+          return PointStepStatus::kRunning;
         }
-        return PointStepStatus::kFailed;
-      }
+        q_next = t.q;
+        return fail(status, reason);
     }
   }
 
@@ -128,6 +123,8 @@ class PointMotion {
   double distance_to_goal_m() const { return controller_.state().distance_to_goal; }
 
  private:
+  enum class Phase : uint8_t { kReaching, kArriving };
+
   static ToolTipSettings settings(const config::DaemonConfig& config) {
     ToolTipSettings s;
     s.max_iterations = config.point_max_iterations;
@@ -141,27 +138,49 @@ class PointMotion {
     return !controller_.settings().keep_axis || st.axis_change <= controller_.settings().axis_tolerance;
   }
 
-  // Joint i moving |step_prev_i| a tick while the tip moves last_tip_step_m_ has about
-  // |step_prev_i| * (distance / last_tip_step_m_) still to go; from speed v it stops within
-  // v^2 / (2 a), so its step is kept below sqrt(2 a dt^2 travel) (one tick of acceleration at
-  // least, so it can always move). A straight-line estimate: the 2x between the planning and
-  // the enforcer's acceleration covers the path's curvature.
-  void limit_for_braking(const JointVector<N>& step_prev, const JointVector<N>& a_dt2, JointVector<N>& lower,
-                         JointVector<N>& upper) const {
-    if (!(last_tip_step_m_ > 1e-12)) return;  // not moving (yet): the acceleration ramp governs
-    double ticks_to_go = controller_.state().distance_to_goal / last_tip_step_m_;
-    // A wall ahead is a place to stop at too: the QP sees it one step ahead only, and a joint
-    // cannot stop within a tick, so the approach brakes for the nearest wall as for the goal.
+  PointStepStatus begin_brake(const MotionTick<N>& t, JointVector<N>& q_next) {
+    phase_ = Phase::kArriving;
+    brake_.plan(t.state, t.otg);
+    brake_ticks_ = 0;
+    return brake_step(t, q_next);
+  }
+
+  PointStepStatus brake_step(const MotionTick<N>& t, JointVector<N>& q_next) {
+    ++brake_ticks_;
+    const double time_s = static_cast<double>(brake_ticks_) * t.dt;
+    q_next = brake_.q_at(time_s);
+    return time_s < brake_.duration_s() ? PointStepStatus::kRunning : PointStepStatus::kConverged;
+  }
+
+  PointStepStatus fail(ReachStatus status, Reason& reason) const {
+    const double past_wall_m = std::max(0.0, -controller_.state().min_wall_distance);
+    if (past_wall_m > 0.0) {
+      set_reason(reason, "move_point: %s after %d QP steps (tip %.4g m from the goal, %.3g m past a wall)",
+                 to_string(status), controller_.iterations(), controller_.state().distance_to_goal, past_wall_m);
+    } else {
+      set_reason(reason, "move_point: %s after %d QP steps (tip %.4g m from the goal)", to_string(status),
+                 controller_.iterations(), controller_.state().distance_to_goal);
+    }
+    return PointStepStatus::kFailed;
+  }
+
+  // Each joint's travel before it must be at rest, per direction (see the top of the file).
+  void travel(const MotionTick<N>& t, JointVector<N>& up, JointVector<N>& down) const {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double ticks_to_go = kInf;
+    if (last_tip_step_m_ > 1e-12) ticks_to_go = controller_.state().distance_to_goal / last_tip_step_m_;
     if (wall_approach_m_ > 1e-12 && std::isfinite(controller_.state().min_wall_distance)) {
       ticks_to_go = std::min(ticks_to_go, std::max(0.0, controller_.state().min_wall_distance) / wall_approach_m_);
     }
     for (int i = 0; i < N; ++i) {
-      const double travel = std::abs(step_prev(i)) * ticks_to_go;
-      const double bound = std::max(std::sqrt(2.0 * a_dt2(i) * travel), a_dt2(i));
-      // Inside the box: a joint that must brake harder than the box allows brakes at its edge.
-      const double new_lower = std::clamp(-bound, lower(i), upper(i));
-      upper(i) = std::clamp(bound, lower(i), upper(i));
-      lower(i) = new_lower;
+      // One tick of jerk from rest is always allowed, so that a joint at rest can start.
+      const otg::AxisLimits l{t.otg.v_max(i), t.otg.a_max(i), t.otg.j_max(i)};
+      const double j_dt = l.j_max * t.dt;
+      const double minimum = 2.0 * detail::stopping_displacement(j_dt * t.dt, j_dt, l) + j_dt * t.dt * t.dt;
+      const double along = std::isfinite(ticks_to_go) ? std::abs(t.dq(i)) * t.dt * ticks_to_go : kInf;
+      const double share = std::max(along, minimum);
+      up(i) = std::min(share, std::max(0.0, t.limits.q_max_rad(i) - t.q(i)));
+      down(i) = std::min(share, std::max(0.0, t.q(i) - t.limits.q_min_rad(i)));
     }
   }
 
@@ -176,6 +195,9 @@ class PointMotion {
   int braking_ticks_ = 0;
   int resyncs_ = 0;
   ReachStatus start_status_ = ReachStatus::kInvalidInput;
+  Phase phase_ = Phase::kReaching;
+  JerkBrake<N> brake_;  // the fallback, then the brake to rest
+  int64_t brake_ticks_ = 0;
 };
 
 }  // namespace helix::runtime

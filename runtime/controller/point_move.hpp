@@ -1,5 +1,6 @@
 // move_point: the tool tip toward p_goal by one chapter 3 QP step a tick (point_motion.hpp),
-// inside a per-tick box built from the limits and the last command.
+// inside a per-tick box that keeps the command's velocity, acceleration and jerk inside the
+// generators' limits (velocity times speed_scale; point_step_box.hpp).
 #pragma once
 
 #include "controller/motion.hpp"
@@ -18,19 +19,9 @@ class PointMove {
   }
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {
-    // The QP's box, per tick: the velocity limits, the acceleration limits around the last
-    // COMMANDED step (so the enforcer has nothing to cut) and the position limits, which win
-    // when they conflict. It need not contain 0: a moving joint cannot stop within a tick.
-    const JointLimits<N>& l = t.limits;
-    const JointVector<N> v_dt = l.v_max_rad_s * (speed_scale_ * t.dt);
-    const JointVector<N> step_prev = t.dq * t.dt;
-    const JointVector<N> ramp_dt2 = t.a_point * (t.dt * t.dt);
-    JointVector<N> lower = (-v_dt).cwiseMax(step_prev - ramp_dt2).cwiseMax(l.q_min_rad - t.q);
-    JointVector<N> upper = v_dt.cwiseMin(step_prev + ramp_dt2).cwiseMin(l.q_max_rad - t.q);
-    lower = lower.cwiseMin(upper);
-    const PointStepStatus status =
-        motion_.step(t.q, step_prev, ramp_dt2, t.a_motion * (t.dt * t.dt), lower, upper, q_next, why);
-    switch (status) {
+    OtgLimits<N> limits = t.otg;
+    limits.v_max *= speed_scale_;
+    switch (motion_.step(t, limits, q_next, why)) {
       case PointStepStatus::kConverged: return MotionStatus::kArrived;
       case PointStepStatus::kFailed: return MotionStatus::kFailed;
       case PointStepStatus::kRunning: break;
