@@ -9,6 +9,16 @@
 // space by the differences between the joints' stopping distances.
 //
 // Used by stop, hold, the brake while move_pose solves, failed motions and fault stops.
+//
+// plan_synchronised is the other choice, for a motion whose path matters while it stops
+// (move_point's tool tip next to a wall): every joint ends at the slowest one's time T. A
+// joint that would stop sooner brakes with its acceleration and jerk limits scaled down by a
+// common factor, found by bisection so that its brake lasts T; from a start at zero
+// acceleration that is the slowest joint's velocity profile scaled to the joint's own
+// velocity, so the joint velocities stay proportional and the tool tip stays on its tangent,
+// travelling about v T / 2. A joint keeps its own shortest brake where the stretched one would
+// leave its position range, and ends before T where it is already decelerating harder than the
+// scaled-down acceleration limit allows.
 // Real-time safe: fixed-size, no allocation, no exceptions.
 #pragma once
 
@@ -37,7 +47,9 @@ class JerkBrake {
       for (int p = 0; p < into_limits.count; ++p) {
         phases.push(into_limits.t[static_cast<size_t>(p)], into_limits.j[static_cast<size_t>(p)]);
       }
+      to_rest_from_[u] = -1;
       if (inside.v != 0.0 || inside.a != 0.0) {
+        to_rest_from_[u] = phases.count;
         const otg::Phases<3> to_rest = otg::velocity_change(inside.v, inside.a, 0.0, l);
         for (int p = 0; p < to_rest.count; ++p) phases.push(to_rest.t[static_cast<size_t>(p)], to_rest.j[static_cast<size_t>(p)]);
       }
@@ -45,6 +57,59 @@ class JerkBrake {
       otg::AxisState end = phases.run(start_[u]);
       end_q_(i) = end.p;
       duration_s_ = std::max(duration_s_, phases.duration());
+    }
+  }
+
+  // Every joint at rest at the same instant (see the top of the file); q_min, q_max: the range
+  // a stretched brake must stay in.
+  void plan_synchronised(const OtgState<N>& start, const OtgLimits<N>& limits, const JointVector<N>& q_min,
+                         const JointVector<N>& q_max) {
+    plan(start, limits);
+    for (int i = 0; i < N; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      const otg::AxisLimits l{limits.v_max(i), limits.a_max(i), limits.j_max(i)};
+      otg::Phases<11>& phases = phases_[u];
+      const double own_s = phases.duration();
+      if (own_s >= duration_s_ * (1.0 - 1e-12)) continue;
+      // The to-rest part is the last velocity change; what precedes it brings the joint inside
+      // its limits and is kept as it is.
+      const int prefix = to_rest_from_[u];
+      if (prefix < 0) continue;
+      otg::AxisState inside = start_[u];
+      for (int p = 0; p < prefix; ++p) {
+        inside = otg::advance(inside, phases.j[static_cast<size_t>(p)], phases.t[static_cast<size_t>(p)]);
+      }
+      double prefix_s = 0.0;
+      for (int p = 0; p < prefix; ++p) prefix_s += phases.t[static_cast<size_t>(p)];
+      const double target_s = duration_s_ - prefix_s;
+      // Scales below lo would need an acceleration below the present one, or (accelerating
+      // away from rest) ramp the acceleration down so slowly that the velocity passes v_max.
+      double lo = std::abs(inside.a) / l.a_max;
+      if (inside.a * inside.v > 0.0) {
+        const double room = l.v_max - std::abs(inside.v);
+        if (!(room > 0.0)) continue;
+        lo = std::max(lo, inside.a * inside.a / (2.0 * l.j_max * room));
+      }
+      lo = std::max(lo, 1e-9);
+      if (!(lo < 1.0)) continue;
+      const auto stretched = [&](double scale) {
+        return otg::velocity_change(inside.v, inside.a, 0.0, {l.v_max, scale * l.a_max, scale * l.j_max});
+      };
+      double hi = 1.0;
+      if (stretched(lo).duration() <= target_s) {
+        hi = lo;
+      } else {
+        for (int k = 0; k < 40; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          (stretched(mid).duration() > target_s ? lo : hi) = mid;
+        }
+      }
+      const otg::Phases<3> to_rest = stretched(hi);
+      const double end_q = to_rest.run(inside).p;
+      if (!(end_q >= q_min(i) && end_q <= q_max(i))) continue;
+      phases.count = prefix;
+      for (int p = 0; p < to_rest.count; ++p) phases.push(to_rest.t[static_cast<size_t>(p)], to_rest.j[static_cast<size_t>(p)]);
+      end_q_(i) = end_q;
     }
   }
 
@@ -87,6 +152,7 @@ class JerkBrake {
  private:
   std::array<otg::AxisState, N> start_{};
   std::array<otg::Phases<11>, N> phases_{};
+  std::array<int, N> to_rest_from_{};  // the first phase of the velocity change to rest, -1: none
   JointVector<N> end_q_ = JointVector<N>::Zero();
   double duration_s_ = 0.0;
 };
