@@ -95,6 +95,19 @@ struct ToolTipSettings {
   // joint cannot reverse within one tick), the box-optimal step may correct the axis at the
   // cost of the tip; no alpha then brings the tip closer and the seed's rule stalls.
   bool line_search_on_objective = false;
+  // Each step may close at most this fraction of a wall's distance: 1 is the seed's constraint
+  // (a step may reach the wall); below 1 it is a velocity damper (Faverjon & Tournassoud, "A
+  // local based approach for path planning of manipulators with a high number of degrees of
+  // freedom", ICRA 1987): the approach per step is at most fraction x distance, so the tip
+  // slows down as it nears a wall instead of arriving at a speed it cannot stop from. A caller
+  // that brakes gradually sets it each step from how long its brake takes. Where the step
+  // bounds cannot keep the damper, the row is the seed's (the wall itself) for that step.
+  double wall_approach_fraction = 1.0;
+  // The QP keeps its linearised tip this far on the allowed side of every wall (the line search
+  // still accepts any real tip on the allowed side): room for a caller whose tip, once it
+  // brakes, leaves the line the steps were planned along. Softened to the wall itself, like the
+  // damper, where the step bounds cannot keep it.
+  double wall_clearance_m = 0.0;
 };
 
 template <int MaxWalls>
@@ -242,7 +255,15 @@ class ToolTipController {
     for (int k = 0; k < wall_count_; ++k) {
       const Vec3& n = normals_[static_cast<size_t>(k)];
       qp_.A.row(k) = -(n.transpose() * A1_);
-      qp_.b(k) = n.dot(t) - offsets_[static_cast<size_t>(k)];
+      const double distance_m = n.dot(t) - offsets_[static_cast<size_t>(k)];
+      qp_.b(k) = distance_m;
+      if (settings_.wall_approach_fraction < 1.0 || settings_.wall_clearance_m > 0.0) {
+        double least = 0.0;  // the least approach the bounds allow
+        for (int i = 0; i < N; ++i) least += std::min(qp_.A(k, i) * qp_.lb(i), qp_.A(k, i) * qp_.ub(i));
+        const double damped =
+            std::clamp(settings_.wall_approach_fraction, 0.0, 1.0) * (distance_m - settings_.wall_clearance_m);
+        if (least <= damped) qp_.b(k) = damped;
+      }
     }
     last_qp_status_ = solver_.solve_warm(qp_, qp_result_);
     if (last_qp_status_ == QpStatus::kInfeasible) return ReachStatus::kInfeasible;
