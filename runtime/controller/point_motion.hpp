@@ -26,12 +26,14 @@
 #include <span>
 
 #include "config/daemon_config.hpp"
+#include "controller/commanded_state.hpp"
 #include "controller/jerk_brake.hpp"
 #include "controller/motion.hpp"
 #include "controller/motion_types.hpp"
 #include "controller/point_step_box.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
 namespace helix::runtime {
@@ -42,7 +44,7 @@ template <int N>
 class PointMotion {
  public:
   PointMotion(const ArmModel<N>& model, const config::DaemonConfig& config)
-      : controller_(model, settings(config)), max_iterations_(config.point_max_iterations) {}
+      : model_(model), controller_(model, settings(config)), max_iterations_(config.point_max_iterations) {}
 
   void begin(const MotionRequest& request, const JointVector<N>& q) {
     ToolTipSettings& s = controller_.settings();
@@ -61,6 +63,8 @@ class PointMotion {
     wall_approach_m_ = 0.0;
     braking_ticks_ = 0;
     resyncs_ = 0;
+    braking_ = false;
+    fallback_ticks_ = 0;
     phase_ = Phase::kReaching;
   }
 
@@ -83,36 +87,56 @@ class PointMotion {
     travel(t, up, down);
     const StepBox<N> box = jerk_limited_step_box<N>(t.q, t.dq, t.state.ddq, up, down, t.limits.q_min_rad,
                                                     t.limits.q_max_rad, limits, t.dt);
-    // The line search backtracks toward a step inside the box: the jerk-limited brake's.
-    brake_.plan(t.state, t.otg);
-    const JointVector<N> fallback = (brake_.q_at(t.dt) - t.q).cwiseMax(box.lower).cwiseMin(box.upper);
+    // The fallback follows the synchronised brake from this state, which was checked clear of
+    // the walls when the state was accepted; while the planner finds no step it stays on that
+    // one brake rather than re-planning from a state the brake only passes near.
+    if (!braking_ || static_cast<double>(fallback_ticks_) * t.dt >= brake_.duration_s()) {
+      brake_.plan_synchronised(t.state, t.otg, t.limits.q_min_rad, t.limits.q_max_rad);
+      fallback_ticks_ = 0;
+    }
+    const double brake_left_s = brake_.duration_s() - static_cast<double>(fallback_ticks_) * t.dt;
+    controller_.settings().wall_approach_fraction = wall_approach_fraction(brake_left_s, t.dt);
+    // Not clipped to the box: the brake is inside the velocity, acceleration and jerk limits by
+    // itself, and the box's travel shares (each joint's own shortest brake) would cut the
+    // stretched joints' steps and take the tip off the path that was checked.
+    const JointVector<N> fallback = (brake_.q_at(static_cast<double>(fallback_ticks_ + 1) * t.dt) - t.q)
+                                        .cwiseMax(t.limits.q_min_rad - t.q)
+                                        .cwiseMin(t.limits.q_max_rad - t.q);
     tip_before_ = controller_.state().tip;
     const double wall_before_m = controller_.state().min_wall_distance;
     status = controller_.step(box.lower, box.upper, fallback);
+    bool stepped = status == ReachStatus::kRunning || status == ReachStatus::kConverged;
+    if (stepped) stepped = clear_step(t, fallback, q_next);
     last_tip_step_m_ = (controller_.state().tip - tip_before_).norm();
     wall_approach_m_ = std::isfinite(wall_before_m) ? wall_before_m - controller_.state().min_wall_distance : 0.0;
+    if (stepped) {
+      braking_ = false;
+      return PointStepStatus::kRunning;
+    }
     switch (status) {
-      case ReachStatus::kRunning:
-      case ReachStatus::kConverged:
-        q_next = controller_.state().q;
-        return PointStepStatus::kRunning;
       case ReachStatus::kStalled:
       case ReachStatus::kJointLimit:
       case ReachStatus::kMaxIterations:
         // The exact goal is not reachable, but the tolerance was: that is success.
         if (within_tolerance()) return begin_brake(t, q_next);
-        [[fallthrough]];
+        break;
       default:
-        // No step in the box (an infeasible QP at a wall, a stall): brake this tick, jerk-
-        // limited, and try again the next; the verdict comes at rest.
-        if (brake_.duration_s() > 0.0) {
-          q_next = t.q + fallback;
-          ++braking_ticks_;
-          return PointStepStatus::kRunning;
-        }
-        q_next = t.q;
-        return fail(status, reason);
+        break;
     }
+    // No step in the box that the brake can still stop from (an infeasible QP at a wall, a
+    // stall, every step heading into a wall too fast): brake this tick, jerk-limited, and try
+    // again the next; the verdict comes at rest.
+    if (brake_left_s > 0.0) {
+      q_next = t.q + fallback;
+      controller_.resync(q_next);
+      braking_ = true;
+      ++fallback_ticks_;
+      ++braking_ticks_;
+      return PointStepStatus::kRunning;
+    }
+    q_next = t.q;
+    return fail(status == ReachStatus::kRunning || status == ReachStatus::kConverged ? ReachStatus::kStalled : status,
+                reason);
   }
 
   // Ticks braked because the box held no acceptable step, and re-synchronisations to a
@@ -129,6 +153,7 @@ class PointMotion {
     ToolTipSettings s;
     s.max_iterations = config.point_max_iterations;
     s.line_search_on_objective = true;  // the per-tick box makes the seed's tip-only rule stall
+    s.wall_clearance_m = kWallClearanceM;
     return s;
   }
 
@@ -140,7 +165,7 @@ class PointMotion {
 
   PointStepStatus begin_brake(const MotionTick<N>& t, JointVector<N>& q_next) {
     phase_ = Phase::kArriving;
-    brake_.plan(t.state, t.otg);
+    brake_.plan_synchronised(t.state, t.otg, t.limits.q_min_rad, t.limits.q_max_rad);
     brake_ticks_ = 0;
     return brake_step(t, q_next);
   }
@@ -164,6 +189,51 @@ class PointMotion {
     return PointStepStatus::kFailed;
   }
 
+  // The planner's step, or the nearest point toward it from the fallback (halving), whose
+  // synchronised brake stays on the allowed side of every wall; false when none of a few is.
+  bool clear_step(const MotionTick<N>& t, const JointVector<N>& fallback, JointVector<N>& q_next) {
+    const JointVector<N> planned = controller_.state().q - t.q;
+    double alpha = 1.0;
+    for (int k = 0; k < kClearTries; ++k, alpha *= 0.5) {
+      q_next = t.q + fallback + alpha * (planned - fallback);
+      if (brake_stays_clear(t, q_next)) {
+        if (k > 0) controller_.resync(q_next);
+        return true;
+      }
+    }
+    controller_.resync(t.q);
+    return false;
+  }
+
+  // Whether the synchronised brake from the state the stream is in after commanding q_next keeps
+  // the tool tip on the allowed side of every wall (sampled along the brake; the tip approaches
+  // a wall monotonically while the joints brake, so the end is where it comes closest).
+  bool brake_stays_clear(const MotionTick<N>& t, const JointVector<N>& q_next) {
+    if (wall_count_ == 0) return true;
+    const JointVector<N> dq_next = (q_next - t.q) / t.dt;
+    const JointVector<N> ddq_next = (dq_next - t.dq) / t.dt;
+    check_brake_.plan_synchronised(commanded_state<N>(q_next, dq_next, ddq_next, t.dt), t.otg, t.limits.q_min_rad,
+                                   t.limits.q_max_rad);
+    const double T = check_brake_.duration_s();
+    for (int k = 1; k <= kBrakeSamples; ++k) {
+      const JointVector<N> q = check_brake_.q_at(T * static_cast<double>(k) / kBrakeSamples);
+      const Vec3 tip = fk(model_, q).template topRightCorner<3, 1>();
+      for (int w = 0; w < controller_.wall_count(); ++w) {
+        if (controller_.wall_normal(w).dot(tip) < controller_.wall_offset(w)) return false;
+      }
+    }
+    return true;
+  }
+
+  // The QP's wall damper from the synchronised brake's duration T: the tip approaching at a per
+  // tick stops within about a T / (2 dt), so the next tick's approach is kept below the distance
+  // left after it times 2 dt / T (a <= (d - a) 2 dt / T).
+  double wall_approach_fraction(double brake_s, double dt) const {
+    if (!(brake_s > 0.0)) return 1.0;
+    const double r = 2.0 * dt / brake_s;
+    return std::min(1.0, r / (1.0 + r));
+  }
+
   // Each joint's travel before it must be at rest, per direction (see the top of the file).
   void travel(const MotionTick<N>& t, JointVector<N>& up, JointVector<N>& down) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -184,6 +254,16 @@ class PointMotion {
     }
   }
 
+  // Candidates toward the planner's step tried per tick, and points along a brake checked.
+  static constexpr int kClearTries = 4;
+  static constexpr int kBrakeSamples = 8;
+  // The QP plans 0.1 mm off every wall: a braking tip leaves the line it was planned along by
+  // its path's curvature (micrometres over a brake), and this is the room for that.
+  static constexpr double kWallClearanceM = 1e-4;
+  ArmModel<N> model_;
+  JerkBrake<N> check_brake_;
+  bool braking_ = false;  // the last command was a fallback step of brake_
+  int64_t fallback_ticks_ = 0;
   ToolTipController<N, kMaxWalls> controller_;
   double position_tolerance_m_ = ToolTipSettings{}.position_tolerance_m;
   double last_tip_step_m_ = 0.0;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "helix/kinematics/forward_kinematics.hpp"
 #include "runtime_test_support.hpp"
 #include "script/script.hpp"
 
@@ -125,6 +126,25 @@ MotionRequest forward_reach(uint32_t id, bool keep_axis) {
   return r;
 }
 
+// The commanded tool tip is never below the horizontal wall z = wall_z (forward kinematics of
+// every tick's command: a tip the arm is sent past the wall is a crossing, whatever the
+// planner reports).
+void expect_command_never_past_wall(const Session& s, double wall_z) {
+  const ArmModel<7> model = make_arm_model<7>(s.config.robot, s.config.tool);
+  double deepest_m = 0.0;
+  uint64_t at = 0;
+  for (const TickRecord& r : s.recorder.records) {
+    JointVector<7> q;
+    for (int i = 0; i < 7; ++i) q(i) = r.q_cmd[static_cast<size_t>(i)];
+    const double past_m = wall_z - fk(model, q)(2, 3);
+    if (past_m > deepest_m) {
+      deepest_m = past_m;
+      at = r.tick;
+    }
+  }
+  EXPECT_EQ(deepest_m, 0.0) << "commanded tip " << deepest_m << " m past the wall at tick " << at;
+}
+
 // The joint accelerations of the command over the ticks [from, to), rad/s^2 (largest |.|).
 JointVector<7> command_acceleration(const Session& s, uint64_t from, uint64_t to) {
   const double dt = 1.0 / s.config.rate_hz;
@@ -156,6 +176,7 @@ TEST(Controller, MovePointDeceleratesIntoItsGoal) {
   Session s(shipped_config(), {{10, forward_reach(1, true)}}, 9000);
   s.run();
   ASSERT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
+  expect_command_never_past_wall(s, 0.29);
   const uint64_t end = last_moving_tick(s);
   ASSERT_GT(end, 300u);
   // The 2x covers the straight-line estimate of each joint's remaining travel.
@@ -176,6 +197,7 @@ TEST(Controller, MovePointEndsWithinTheFciAccelerationLimits) {
   s.run();
   ASSERT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
   expect_limits_held(s);
+  expect_command_never_past_wall(s, 0.29);
   const uint64_t done = s.io.final_reply(1)->tick;
   const JointLimits<7> l = JointLimits<7>::from_model(make_arm_model<7>(s.config.robot, s.config.tool),
                                                       s.config.position_margin_rad, 1.0, true, 1.0);
@@ -281,6 +303,7 @@ TEST(Controller, FciReadmeMovePointsCompleteWithinTheLimitsAndNothingCut) {
     SCOPED_TRACE(final_ticks(s));
     EXPECT_EQ(reply_kinds(s.io, 3).back(), ReplyKind::kCompleted) << last_reason(s.io, 3);
     expect_clean_fci_session(s);
+    expect_command_never_past_wall(s, point.walls[0].point[2]);
     std::printf("FCI README move-point %.2f %.2f %.2f:%s\n", point.p_goal[0], point.p_goal[1], point.p_goal[2],
                 final_ticks(s).c_str());
   }
@@ -296,6 +319,7 @@ TEST(Controller, FciKeepAxisForwardReachesToTheWall) {
     SCOPED_TRACE(final_ticks(s));
     EXPECT_EQ(reply_kinds(s.io, 1).back(), ReplyKind::kCompleted) << last_reason(s.io, 1);
     expect_clean_fci_session(s);
+    expect_command_never_past_wall(s, point.walls[0].point[2]);
     std::printf("FCI move-point %.2f %.2f %.2f keep_axis %d:%s\n", point.p_goal[0], point.p_goal[1], point.p_goal[2],
                 point.keep_axis ? 1 : 0, final_ticks(s).c_str());
   }
