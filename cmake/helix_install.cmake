@@ -22,7 +22,7 @@ set(HELIX_INSTALL_DATADIR share/helix)
 # name here (its <name>/include folder, if any, is installed with it; runtime/ headers are
 # installed as a whole below); a new third-party dependency is one more find_dependency line in
 # cmake/helixConfig.cmake.in and one more Debian package in CPACK_DEBIAN_PACKAGE_DEPENDS.
-set(helix_exported_libraries kinematics planners calibration config security runtime)
+set(helix_exported_libraries kinematics io planners calibration config security runtime)
 if(TARGET helix_dds)
   list(APPEND helix_exported_libraries dds_types ros2_types dds)
 endif()

@@ -218,7 +218,7 @@ void read_ros_names(const YamlField& root, RobotDescription& robot) {
 }  // namespace
 
 RobotDescription load_robot_model(const std::string& file) {
-  const YamlField root = YamlField::load_file(file);
+  const YamlField root = YamlField::load_file(file, kMaxModelFileBytes, "a robot model");
   root.expect_only_keys({"name", "home", "joints", "tools", "default_tool", "joint_defaults", "limit_margins",
                          "command_rate_hz", "ros"});
   RobotDescription robot;
@@ -232,6 +232,10 @@ RobotDescription load_robot_model(const std::string& file) {
 
   const YamlField joints = root["joints"];
   if (joints.size() == 0) joints.fail("needs at least one joint");
+  if (joints.size() > kMaxModelJoints) {
+    joints.fail("has " + std::to_string(joints.size()) + " joints; a model may have at most " +
+                std::to_string(kMaxModelJoints));
+  }
   int with_acceleration = 0;
   int with_jerk = 0;
   int with_origin = 0;
@@ -241,6 +245,12 @@ RobotDescription load_robot_model(const std::string& file) {
     if (joint.a_max_rad_s2 > 0.0) ++with_acceleration;  // optional, but all-or-nothing
     if (joint.j_max_rad_s3 > 0.0) ++with_jerk;
     if (joint.origin_home) ++with_origin;
+    for (size_t k = 0; k < robot.joints.size(); ++k) {
+      if (robot.joints[k].name == joint.name) {
+        j["name"].fail("duplicate joint name '" + joint.name + "' (also joints[" + std::to_string(k) + "] at line " +
+                       std::to_string(joints.at(k)["name"].line()) + ")");
+      }
+    }
     robot.joints.push_back(joint);
   }
   if (with_acceleration != 0 && with_acceleration != static_cast<int>(joints.size())) {

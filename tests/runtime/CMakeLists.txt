@@ -18,6 +18,11 @@ helix_add_test(runtime_core_test
   LIBS helix::runtime)
 helix_add_test(controller_test SOURCES test_controller.cpp test_controller_signals.cpp test_jerk_brake.cpp test_script.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)
+# The logs when writes fail, rotation, atomic --sim-time logs (helixd as a process too).
+helix_add_test(log_file_test SOURCES test_log_file.cpp LIBS helix::runtime)
+add_dependencies(log_file_test helixd)
 if(TARGET bench_loop)
   add_test(NAME bench_loop_smoke COMMAND bench_loop --seconds 2)
 endif()
+# The trajectory file of helixctl run-trajectory (runtime/config/trajectory_csv).
+helix_add_test(trajectory_csv_test SOURCES test_trajectory_csv.cpp LIBS helix::config)

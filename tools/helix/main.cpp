@@ -2,11 +2,10 @@
 // keystore) on the same math core as helixd.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <iostream>
 
 #include "commands.hpp"
+#include "common/cli_exit.hpp"
 #include "config/data_files.hpp"
-#include "helix/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"helix: kinematics, inverse kinematics, calibration, plots and trajectories for serial arms"};
@@ -22,16 +21,6 @@ int main(int argc, char** argv) {
   helix::cli::register_plot_command(app);
   helix::cli::register_security_command(app);
   helix::cli::register_traj_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const helix::InputError& e) {
-    std::cerr << "helix: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "helix: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  // Every subcommand does its work in its callback, during the parse.
+  return helix::cli::run_command_line(app, argc, argv, "helix", [] { return helix::cli::kExitDone; });
 }

@@ -15,7 +15,8 @@ struct TrajRow {
   std::vector<double> q, dq, ddq;
 };
 
-// Written to a temporary file in the same folder, then renamed: never a half-written file.
+// Written atomically (helix/io/atomic_file.hpp): never a half-written file, never over a
+// symbolic link, a replaced file keeps its permissions.
 void write_traj_csv(const std::string& file, const std::vector<TrajRow>& rows);
 
 // The rows and the joint count (columns q1, q2, ... up to the first missing one).
