@@ -13,9 +13,15 @@
 // the nearest wall as for the goal; a joint's position limit likewise). The planner is asked
 // for the exact goal (tolerance 0); once the tip is within the tolerance (and the axis, with
 // keep_axis) the command brakes to rest jerk-limited (jerk_brake.hpp) and the move has arrived
-// where that brake ends. When the box holds no step the planner accepts (an infeasible QP, a
-// stall, the iteration budget), the command takes that tick's step of the same brake and the
-// planner tries again the next tick; the verdict comes at rest.
+// where that brake ends. Every brake here is the synchronised one (all joints at rest at the
+// same instant, JerkBrake::plan_synchronised), so the tip keeps its tangent while it stops; an
+// unsynchronised brake leaves the path by the joints' different stopping distances, up to 1 cm
+// at the seed's z = 0.29 wall. A step is taken only if that brake from the state it leads to
+// keeps the tip on the allowed side of every wall (the QP sees a wall one step ahead only);
+// the QP's wall rows are a velocity damper whose rate comes from the same brake's duration, so
+// its steps mostly pass. When no step passes (an infeasible QP, a stall, the iteration budget,
+// a step too fast toward a wall), the command follows the brake of the last accepted state,
+// already checked, and the planner tries again the next tick; the verdict comes at rest.
 // Real-time safe after construction.
 #pragma once
 
