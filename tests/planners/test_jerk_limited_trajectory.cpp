@@ -472,6 +472,11 @@ TEST(JerkLimitedTrajectory, BadInputIsAStatus) {
   EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), l), OtgStatus::kNonFiniteInput);
   s = at_rest(0.0);
   EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), l, Vec1::Constant(nan), Vec1::Constant(1.0)), OtgStatus::kNonFiniteInput);
+  // An infinite bound is no bound (a continuous joint): the same motion as without a range.
+  EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), l, Vec1::Constant(-inf), Vec1::Constant(inf)), OtgStatus::kOk);
+  const double unbounded = tr.duration();
+  EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), l), OtgStatus::kOk);
+  EXPECT_EQ(tr.duration(), unbounded);
   for (double bad : {0.0, -1.0, nan, inf}) {
     EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), one_joint(bad, 2.0, 10.0)), OtgStatus::kInvalidLimits) << bad;
     EXPECT_EQ(tr.plan(s, Vec1::Constant(1.0), one_joint(1.0, bad, 10.0)), OtgStatus::kInvalidLimits) << bad;

@@ -47,7 +47,7 @@ namespace helix {
 
 enum class OtgStatus : std::uint8_t {
   kOk,
-  kNonFiniteInput,               // a NaN or infinity in the start, the target or the range
+  kNonFiniteInput,               // a NaN or infinity in the start or the target, a NaN in the range
   kInvalidLimits,                // a velocity, acceleration or jerk limit not positive and finite
   kTargetOutsideRange,           // the target outside [q_min, q_max], or q_min > q_max
   kTargetVelocityOutsideLimits,  // |dq_target| above v_max
@@ -181,7 +181,8 @@ class JerkLimitedTrajectory {
   OtgStatus plan_impl(const OtgState<N>& start, const Vec& q_target, const OtgLimits<N>& limits, const Vec* q_min,
                       const Vec* q_max, const Vec* dq_target) {
     if (!start.q.allFinite() || !start.dq.allFinite() || !start.ddq.allFinite() || !q_target.allFinite() ||
-        (q_min != nullptr && (!q_min->allFinite() || !q_max->allFinite())) ||
+        // An infinite bound is no bound (a continuous joint); a NaN is a mistake.
+        (q_min != nullptr && (q_min->hasNaN() || q_max->hasNaN())) ||
         (dq_target != nullptr && !dq_target->allFinite())) {
       return refuse(OtgStatus::kNonFiniteInput, start);
     }
