@@ -167,4 +167,31 @@ TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints) 
   return out;
 }
 
+void to_payload(const TrajectoryCsv& csv, runtime::TrajectoryPayload& out) {
+  if (csv.joint_count < 1 || csv.joint_count > runtime::kMaxJoints) {
+    throw InputError(csv.file, 1, "q" + std::to_string(csv.joint_count),
+                     std::to_string(csv.joint_count) + " joints: helix drives 1 to " +
+                         std::to_string(runtime::kMaxJoints));
+  }
+  if (csv.rows.size() > static_cast<size_t>(runtime::kMaxTrajectoryPoints)) {
+    throw InputError(csv.file, csv.rows[runtime::kMaxTrajectoryPoints].line, "row",
+                     "more than " + std::to_string(runtime::kMaxTrajectoryPoints) + " waypoints");
+  }
+  out.point_count = static_cast<uint16_t>(csv.rows.size());
+  out.joint_count = static_cast<uint8_t>(csv.joint_count);
+  out.has_times = csv.timed;
+  out.has_velocities = csv.has_velocities;
+  out.has_accelerations = csv.has_accelerations;
+  for (size_t k = 0; k < csv.rows.size(); ++k) {
+    const TrajectoryCsvRow& row = csv.rows[k];
+    out.time_from_start_s[k] = row.t_s;
+    for (int i = 0; i < csv.joint_count; ++i) {
+      const size_t j = static_cast<size_t>(i);
+      out.q[k][j] = row.q[j];
+      out.dq[k][j] = csv.has_velocities ? row.dq[j] : 0.0;
+      out.ddq[k][j] = csv.has_accelerations ? row.ddq[j] : 0.0;
+    }
+  }
+}
+
 }  // namespace helix::config

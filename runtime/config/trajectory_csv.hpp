@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/trajectory_payload.hpp"
 #include "helix/input_error.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 
@@ -41,6 +42,9 @@ struct TrajectoryCsv {
 
 // expected_joints > 0: the header must have exactly that many joints (the arm's).
 TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints = 0);
+
+// The rows as an execute_trajectory request's waypoints (row k is waypoint k + 1 in a refusal).
+void to_payload(const TrajectoryCsv& csv, runtime::TrajectoryPayload& out);
 
 // The rows as the waypoints of `out` (cleared first); row k is waypoint k, so a refusal's
 // segment k names the file's line rows[k].line. Throws InputError when the file's joint count

@@ -12,6 +12,7 @@ const char* category_name(int category) {
     case kCategoryHold: return "hold";
     case kCategoryRecover: return "recover";
     case kCategoryFault: return "fault";
+    case kCategoryExecuteTrajectory: return "execute_trajectory";
   }
   return "unknown";
 }

@@ -2,7 +2,8 @@
 // motion of the active request, sends it through the limit enforcer (the only way to the
 // backend) and publishes state, command, replies and status.
 //
-// States: idle (at rest, no request), moving (move_joints / move_pose / move_point active),
+// States: idle (at rest, no request), moving (move_joints / move_pose / move_point /
+// execute_trajectory active),
 // holding (after stop or hold), fault (backend error, stale state, N consecutive overruns or
 // a non-finite value anywhere: the arm is braked to rest and held, and the reason kept until
 // recover).
@@ -47,6 +48,7 @@ enum TickCategory : int {
   kCategoryHold = 5,
   kCategoryRecover = 6,
   kCategoryFault = 7,
+  kCategoryExecuteTrajectory = 8,
 };
 const char* category_name(int category);
 
@@ -62,6 +64,7 @@ template <int N>
 class Controller {
  public:
   Controller(const config::DaemonConfig& config, ArmBackend& backend, ControllerIo& io);
+  ~Controller();  // waits for a trajectory still being planned off the loop
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 
@@ -95,6 +98,7 @@ class Controller {
     bool settling = false;    // the command reached the goal: waiting for the arm
     JointVector<N> q_goal;    // while settling
     double settle_s = 0.0;    // time spent settling
+    Reason note{};            // the motion's note for the completion reply (may be empty)
   };
 
   void read_arm(const TickContext& context);  // a problem goes to pending_fault_
@@ -135,6 +139,8 @@ class Controller {
   JerkBrake<N> rest_;        // what the command does without an active motion
   int64_t rest_ticks_ = 0;   // ticks into rest_
   FrankaSignalCheck<N> signal_check_;
+  TrajectoryPayload trajectory_points_{};     // the execute_trajectory request's waypoints
+  TrajectoryPlanning<N> trajectory_planning_;  // its plan, made off the loop
 
   ControllerState state_ = ControllerState::kIdle;
   Reason fault_reason_{};

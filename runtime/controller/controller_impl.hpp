@@ -5,6 +5,8 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <chrono>
+#include <thread>
 
 #include "controller/controller.hpp"
 #include "helix/input_error.hpp"
@@ -81,6 +83,12 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
                          " joints, the robot model " + std::to_string(N));
   }
   q_meas_.setZero();
+}
+
+template <int N>
+Controller<N>::~Controller() {
+  // The worker may still be writing into trajectory_planning_.
+  while (trajectory_planning_.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 template <int N>
@@ -277,11 +285,22 @@ void Controller<N>::start_active(const MotionRequest& request) {
     case RequestKind::kStop:
       a.motion.template emplace<StopMove<N>>();
       break;
+    case RequestKind::kExecuteTrajectory:
+      if (request.trajectory->point_count == 0) {  // an empty trajectory stops (as ros2_control's)
+        a.motion.template emplace<StopMove<N>>();
+        break;
+      }
+      copy_points(*request.trajectory, trajectory_points_);
+      a.motion.template emplace<TrajectoryMove<N>>(trajectory_points_, request.speed_scale, trajectory_planning_, io_);
+      break;
     case RequestKind::kHold:
     case RequestKind::kRecover:
       break;
   }
-  state_ = request.kind == RequestKind::kStop ? ControllerState::kHolding : ControllerState::kMoving;
+  a.request.trajectory = nullptr;  // the io's storage is only valid until its next poll_request
+  const bool stops = request.kind == RequestKind::kStop ||
+                     (request.kind == RequestKind::kExecuteTrajectory && request.trajectory->point_count == 0);
+  state_ = stops ? ControllerState::kHolding : ControllerState::kMoving;
 }
 
 template <int N>
@@ -324,6 +343,7 @@ JointVector<N> Controller<N>::motion_step() {
     case MotionStatus::kArrived:
       a.q_goal = q_next;
       a.settling = true;
+      a.note = why;
       break;
     case MotionStatus::kCompleted:  // at rest at q_next
       finish_active(ReplyKind::kCompleted, nullptr);
@@ -344,7 +364,7 @@ void Controller<N>::check_completion(const TickContext& context) {
   Active& a = *active_;
   const double error = (q_meas_ - a.q_goal).cwiseAbs().maxCoeff();
   if (error <= config_.completion_tolerance_rad) {
-    finish_active(ReplyKind::kCompleted, nullptr);
+    finish_active(ReplyKind::kCompleted, a.note[0] != '\0' ? a.note.data() : nullptr);
     return;
   }
   a.settle_s += dt_;
@@ -362,7 +382,9 @@ void Controller<N>::finish_active(ReplyKind kind, const char* reason_or_null) {
   Reason reason{};
   if (reason_or_null != nullptr) detail::copy_reason(reason, reason_or_null);
   reply(active_->request.id, kind, &reason);
-  const bool was_stop = active_->request.kind == RequestKind::kStop;
+  const bool was_stop = active_->request.kind == RequestKind::kStop ||
+                        (active_->request.kind == RequestKind::kExecuteTrajectory &&
+                         std::holds_alternative<StopMove<N>>(active_->motion));
   if (active_->settling) {
     rest_.hold(active_->q_goal);
     rest_ticks_ = 0;
@@ -442,6 +464,7 @@ template <int N>
 int Controller<N>::category() const {
   if (state_ == ControllerState::kFault) return kCategoryFault;
   if (!active_) return kCategoryIdle;
+  if (active_->request.kind == RequestKind::kExecuteTrajectory) return kCategoryExecuteTrajectory;
   return static_cast<int>(active_->request.kind) + 1;
 }
 

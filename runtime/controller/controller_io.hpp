@@ -6,6 +6,7 @@
 #pragma once
 
 #include "controller/motion_types.hpp"
+#include "loop/off_loop_job.hpp"
 
 namespace helix::runtime {
 
@@ -25,6 +26,15 @@ class ControllerIo {
   virtual bool transport_fault(Reason& why) {
     (void)why;
     return false;
+  }
+  // Runs `job` where it cannot delay the loop, and returns at once; the caller polls
+  // job.busy(). This default runs it here and now: deterministic (script runs, tests), at the
+  // cost of that tick's compute time. helixd's DDS bridge runs it on a worker thread
+  // (loop/off_loop_worker.hpp). False: not taken (one is still pending), try again next tick.
+  virtual bool run_off_loop(OffLoopJob& job) {
+    job.mark_busy();
+    job.execute();
+    return true;
   }
 };
 

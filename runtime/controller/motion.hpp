@@ -18,7 +18,8 @@ namespace helix::runtime {
 
 enum class MotionStatus : uint8_t {
   kRunning,    // more ticks to come
-  kArrived,    // q_next is the goal: the controller holds it until the arm settles there
+  kArrived,    // q_next is the goal: the controller holds it until the arm settles there (a
+               // reason filled on arrival is a note for the completion reply)
   kCompleted,  // done now (a stop at rest)
   kFailed,     // cannot go on: the reason is filled; the controller brakes to rest
 };

@@ -16,6 +16,7 @@ inline const char* to_string(RequestKind kind) {
     case RequestKind::kStop: return "stop";
     case RequestKind::kHold: return "hold";
     case RequestKind::kRecover: return "recover";
+    case RequestKind::kExecuteTrajectory: return "execute_trajectory";
   }
   return "unknown";
 }
@@ -52,7 +53,7 @@ inline const char* to_string(IkMethod method) {
 }
 
 inline bool is_known(RequestKind kind) {
-  return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kRecover);
+  return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kExecuteTrajectory);
 }
 inline bool is_known(IkMethod method) {
   return static_cast<uint8_t>(method) <= static_cast<uint8_t>(IkMethod::kBest);

@@ -18,8 +18,10 @@ using Reason = std::array<char, kReasonLength>;  // NUL-terminated text
 // full-speed duration (a typo, not a wish: 1e-300 was once accepted and never finished).
 inline constexpr double kMinSpeedScale = 1e-3;
 
-enum class RequestKind : uint8_t { kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover };
+enum class RequestKind : uint8_t { kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover, kExecuteTrajectory };
 enum class IkMethod : uint8_t { kNewton, kTranspose, kRedundancy, kDls, kBest };
+
+struct TrajectoryPayload;  // controller/trajectory_payload.hpp
 
 struct Wall {
   std::array<double, 3> normal{};  // allowed side: normal . (p - point) >= 0
@@ -38,6 +40,9 @@ struct MotionRequest {
   bool keep_axis = false;                     // move_point
   uint8_t wall_count = 0;
   std::array<Wall, kMaxWalls> walls{};
+  // execute_trajectory: the waypoints, owned by whoever delivered the request (ControllerIo)
+  // and valid until its next poll_request; the controller copies them when it accepts.
+  const TrajectoryPayload* trajectory = nullptr;
 };
 
 enum class ReplyKind : uint8_t { kAccepted, kRejected, kCompleted, kFailed };

@@ -9,12 +9,13 @@
 #include "controller/point_move.hpp"
 #include "controller/pose_move.hpp"
 #include "controller/stop_move.hpp"
+#include "controller/trajectory_move.hpp"
 
 namespace helix::runtime {
 
 // std::monostate: no motion (the state before one is begun in place).
 template <int N>
-using Motion = std::variant<std::monostate, JointMove<N>, PoseMove<N>, PointMove<N>, StopMove<N>>;
+using Motion = std::variant<std::monostate, JointMove<N>, PoseMove<N>, PointMove<N>, StopMove<N>, TrajectoryMove<N>>;
 
 template <int N>
 MotionStatus step_motion(Motion<N>& motion, const MotionTick<N>& tick, JointVector<N>& q_next, Reason& why) {

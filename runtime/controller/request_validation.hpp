@@ -10,6 +10,7 @@
 
 #include "controller/motion_names.hpp"
 #include "controller/motion_types.hpp"
+#include "controller/trajectory_payload.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/lie_group.hpp"
@@ -42,6 +43,61 @@ inline bool within_reach(const char* what, const Vec3& p, double reach_m, Reason
   return false;
 }
 
+// execute_trajectory's waypoints: the shape and every number (the timing, the limits and the
+// reachability are the planner's to judge, off the loop: trajectory_move.hpp). Waypoints and
+// joints are named 1-based, as a file's rows and a model's joints count them.
+template <int N>
+bool validate_trajectory(const TrajectoryPayload* t, const JointVector<N>& q_min, const JointVector<N>& q_max,
+                         Reason& reason) {
+  if (t == nullptr) {
+    set_reason(reason, "execute_trajectory without waypoints");
+    return false;
+  }
+  if (t->point_count > kMaxTrajectoryPoints) {
+    set_reason(reason, "%u waypoints: at most %d", static_cast<unsigned>(t->point_count), kMaxTrajectoryPoints);
+    return false;
+  }
+  if (t->point_count == 0) return true;  // an empty trajectory stops
+  if (t->joint_count != N) {
+    set_reason(reason, "wrong joint count: the waypoints have %u joints, the arm has %d",
+               static_cast<unsigned>(t->joint_count), N);
+    return false;
+  }
+  if (t->has_accelerations && !t->has_velocities) {
+    set_reason(reason, "waypoint accelerations given without velocities");
+    return false;
+  }
+  double t_prev = 0.0;
+  for (int k = 0; k < t->point_count; ++k) {
+    const size_t u = static_cast<size_t>(k);
+    if (t->has_times) {
+      const double time = t->time_from_start_s[u];
+      // A first point at 0 is allowed (ROS 2 trajectories often start with where the arm is).
+      if (!std::isfinite(time) || !(time > t_prev || (k == 0 && time == 0.0))) {
+        set_reason(reason, "waypoint %d: time_from_start %.6g s is not after %s (%.6g s)", k + 1, time,
+                   k == 0 ? "the start" : "the previous waypoint's", t_prev);
+        return false;
+      }
+      t_prev = time;
+    }
+    for (int i = 0; i < N; ++i) {
+      const size_t j = static_cast<size_t>(i);
+      const double q = t->q[u][j];
+      if (!std::isfinite(q) || (t->has_velocities && !std::isfinite(t->dq[u][j])) ||
+          (t->has_accelerations && !std::isfinite(t->ddq[u][j]))) {
+        set_reason(reason, "waypoint %d, joint %d: not a finite number", k + 1, i + 1);
+        return false;
+      }
+      if (q < q_min(i) || q > q_max(i)) {
+        set_reason(reason, "waypoint %d: q%d = %.6g rad is outside joint %d's limits [%.6g, %.6g] rad (with margin)",
+                   k + 1, i + 1, q, i + 1, q_min(i), q_max(i));
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 // Checks the fields of `request` that its kind uses. q_min/q_max are the enforcer's limits
 // (margin applied); tip_position is where the tool tip is now (for the wall check); reach_m
 // bounds the tool origin's distance from the base for any q.
@@ -57,7 +113,7 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
     return false;
   }
   const bool moves = request.kind == RequestKind::kMoveJoints || request.kind == RequestKind::kMovePose ||
-                     request.kind == RequestKind::kMovePoint;
+                     request.kind == RequestKind::kMovePoint || request.kind == RequestKind::kExecuteTrajectory;
   if (moves && !(request.speed_scale >= kMinSpeedScale && request.speed_scale <= 1.0)) {
     set_reason(reason, "speed_scale %g is outside [%g, 1] (a fraction of the velocity limits)", request.speed_scale,
                kMinSpeedScale);
@@ -152,6 +208,8 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
       }
       return true;
     }
+    case RequestKind::kExecuteTrajectory:
+      return validate_trajectory<N>(request.trajectory, q_min, q_max, reason);
     case RequestKind::kStop:
     case RequestKind::kHold:
     case RequestKind::kRecover:

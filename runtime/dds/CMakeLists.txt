@@ -7,7 +7,7 @@ find_package(Boost REQUIRED)  # header-only: boost::lockfree
 find_package(Threads REQUIRED)
 find_program(HELIX_FASTDDSGEN fastddsgen REQUIRED)
 
-set(helix_idl_types JointState JointCommand ControllerStatus MotionRequest MotionReply)
+set(helix_idl_types JointState JointCommand ControllerStatus MotionRequest MotionReply TrajectoryRequest)
 set(helix_idl_dir ${PROJECT_SOURCE_DIR}/idl)
 set(helix_idl_out ${CMAKE_CURRENT_BINARY_DIR}/generated/helix/msg)
 set(helix_idl_files "")

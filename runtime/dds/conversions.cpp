@@ -1,5 +1,6 @@
 #include "dds/conversions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <ctime>
@@ -149,6 +150,10 @@ bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
     set_reason(why, "unknown request kind " + std::to_string(kind));
     return false;
   }
+  if (static_cast<RequestKind>(kind) == RequestKind::kExecuteTrajectory) {  // carries no waypoints here
+    set_reason(why, "execute_trajectory comes on the trajectory_request topic");
+    return false;
+  }
   const auto method = static_cast<uint32_t>(in.ik_method());
   if (method > 255 || !runtime::is_known(static_cast<IkMethod>(method))) {
     set_reason(why, "unknown IK method " + std::to_string(method) +
@@ -232,6 +237,73 @@ uint64_t monotonic_now_ns() {
   timespec now{};
   clock_gettime(CLOCK_MONOTONIC, &now);
   return static_cast<uint64_t>(now.tv_sec) * 1000000000ULL + static_cast<uint64_t>(now.tv_nsec);
+}
+
+void to_idl(const MotionRequest& in, msg::TrajectoryRequest& out) {
+  out.id(in.id);
+  out.speed_scale(in.speed_scale);
+  out.points().clear();
+  if (in.trajectory == nullptr) {
+    out.joint_count(0);
+    out.has_times(false);
+    out.has_velocities(false);
+    out.has_accelerations(false);
+    return;
+  }
+  const runtime::TrajectoryPayload& t = *in.trajectory;
+  out.joint_count(t.joint_count);
+  out.has_times(t.has_times);
+  out.has_velocities(t.has_velocities);
+  out.has_accelerations(t.has_accelerations);
+  out.points().resize(std::min<size_t>(t.point_count, runtime::kMaxTrajectoryPoints));
+  for (size_t k = 0; k < out.points().size(); ++k) {
+    msg::TrajectoryPoint& p = out.points()[k];
+    p.positions() = t.q[k];
+    p.velocities() = t.dq[k];
+    p.accelerations() = t.ddq[k];
+    p.time_from_start(t.time_from_start_s[k]);
+  }
+}
+
+bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& points, MotionRequest& out,
+              Reason& why) {
+  if (in.joint_count() > kMaxJoints) {
+    set_reason(why, "joint_count " + std::to_string(in.joint_count()) + " exceeds " + std::to_string(kMaxJoints));
+    return false;
+  }
+  if (in.points().size() > static_cast<size_t>(runtime::kMaxTrajectoryPoints)) {
+    set_reason(why, std::to_string(in.points().size()) + " waypoints: at most " +
+                        std::to_string(runtime::kMaxTrajectoryPoints));
+    return false;
+  }
+  if (!std::isfinite(in.speed_scale())) {
+    set_reason(why, "speed_scale is not finite");
+    return false;
+  }
+  out = MotionRequest{};
+  out.id = in.id();
+  out.kind = RequestKind::kExecuteTrajectory;
+  out.speed_scale = in.speed_scale();
+  out.trajectory = &points;
+  points.point_count = static_cast<uint16_t>(in.points().size());
+  points.joint_count = in.joint_count();
+  points.has_times = in.has_times();
+  points.has_velocities = in.has_velocities();
+  points.has_accelerations = in.has_accelerations();
+  for (size_t k = 0; k < in.points().size(); ++k) {
+    const msg::TrajectoryPoint& p = in.points()[k];
+    points.q[k] = p.positions();
+    points.dq[k] = p.velocities();
+    points.ddq[k] = p.accelerations();
+    points.time_from_start_s[k] = p.time_from_start();
+    // A non-finite number must never reach the loop (the controller names the joint as well).
+    if (!finite_all(points.q[k].data(), in.joint_count()) || !finite_all(points.dq[k].data(), in.joint_count()) ||
+        !finite_all(points.ddq[k].data(), in.joint_count()) || !std::isfinite(points.time_from_start_s[k])) {
+      set_reason(why, "waypoint " + std::to_string(k + 1) + " has a non-finite value");
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace helix::dds

@@ -10,11 +10,13 @@
 
 #include "controller/motion_names.hpp"
 #include "controller/motion_types.hpp"
+#include "controller/trajectory_payload.hpp"
 #include "helix/msg/ControllerStatus.h"
 #include "helix/msg/JointCommand.h"
 #include "helix/msg/JointState.h"
 #include "helix/msg/MotionReply.h"
 #include "helix/msg/MotionRequest.h"
+#include "helix/msg/TrajectoryRequest.h"
 
 namespace helix::dds {
 
@@ -49,6 +51,12 @@ void from_idl(const msg::MotionReply& in, MotionReply& out);
 void to_idl(const MotionRequest& in, msg::MotionRequest& out);
 // false, with why filled, when the request cannot be represented or carries non-finite values.
 bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why);
+
+// execute_trajectory: the request's id and speed scale with its waypoints (in.trajectory).
+void to_idl(const MotionRequest& in, msg::TrajectoryRequest& out);
+// The request (kind execute_trajectory, trajectory pointing to `points`) and its waypoints;
+// false, with why, for a count beyond the payload or non-finite values.
+bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& points, MotionRequest& out, Reason& why);
 
 // NUL-terminated copy, truncated to fit.
 void set_reason(Reason& reason, const std::string& text);

@@ -13,6 +13,7 @@
 #include "helix/msg/JointStatePubSubTypes.h"
 #include "helix/msg/MotionReplyPubSubTypes.h"
 #include "helix/msg/MotionRequestPubSubTypes.h"
+#include "helix/msg/TrajectoryRequestPubSubTypes.h"
 
 namespace helix::dds {
 
@@ -82,6 +83,7 @@ DdsClient::~DdsClient() {
   subscriber.delete_datareader(status_reader_);
   if (reply_reader_ != nullptr) subscriber.delete_datareader(reply_reader_);
   if (request_writer_ != nullptr) participant_.publisher().delete_datawriter(request_writer_);
+  if (trajectory_writer_ != nullptr) participant_.publisher().delete_datawriter(trajectory_writer_);
 }
 
 void DdsClient::open_request_endpoints() {
@@ -164,8 +166,27 @@ bool DdsClient::wait_for_streams(Seconds timeout) {
 
 SendStatus DdsClient::send(const runtime::MotionRequest& request) {
   open_request_endpoints();
-  to_idl(request, request_msg_);
-  const ReturnCode_t code = request_writer_->write(&request_msg_, fdds::HANDLE_NIL);
+  ReturnCode_t code = ReturnCode_t::RETCODE_ERROR;
+  if (request.kind == runtime::RequestKind::kExecuteTrajectory) {
+    if (trajectory_writer_ == nullptr) {
+      trajectory_writer_ = participant_.publisher().create_datawriter(
+          &participant_.topic<msg::TrajectoryRequestPubSubType>("trajectory_request"), trajectory_writer_qos());
+      if (trajectory_writer_ == nullptr) {
+        throw InputError("", 0, "dds", "Fast DDS could not create the client's trajectory_request writer");
+      }
+    }
+    const bool matched = poll_until(kTrajectoryMatchWait, [this] {
+      fdds::PublicationMatchedStatus pub;
+      trajectory_writer_->get_publication_matched_status(pub);
+      return pub.current_count > 0;
+    });
+    if (!matched) return SendStatus::kFailed;
+    to_idl(request, trajectory_msg_);
+    code = trajectory_writer_->write(&trajectory_msg_, fdds::HANDLE_NIL);
+  } else {
+    to_idl(request, request_msg_);
+    code = request_writer_->write(&request_msg_, fdds::HANDLE_NIL);
+  }
   if (code == ReturnCode_t::RETCODE_OK) return SendStatus::kWritten;
   // A KEEP_ALL history still full after max_blocking_time: TIMEOUT, or OUT_OF_RESOURCES
   // depending on the Fast DDS version (the bridge test pins down which one 2.9.1 gives).

@@ -61,7 +61,11 @@ class DdsClient {
   // True once some controller_status / joint_state writer is matched.
   bool wait_for_streams(Seconds timeout);
 
+  // execute_trajectory goes on trajectory_request (its writer made at the first one, and the
+  // request sent once a daemon's reader has matched it, at most kTrajectoryMatchWait: a
+  // volatile sample written before would never arrive); every other kind on motion_request.
   SendStatus send(const runtime::MotionRequest& request);
+  static constexpr std::chrono::milliseconds kTrajectoryMatchWait{5000};
   // The next reply of any request id (every client's replies arrive here; a client that falls
   // kReplyReaderHistory behind loses the oldest); pongs are skipped; false on timeout.
   bool next_reply(runtime::MotionReply& reply, Seconds timeout);
@@ -85,10 +89,12 @@ class DdsClient {
 
   DdsParticipant& participant_;
   msg::MotionRequest request_msg_;
+  msg::TrajectoryRequest trajectory_msg_;
   msg::MotionReply reply_msg_;
   msg::ControllerStatus status_msg_;
   msg::JointState state_msg_;
   fdds::DataWriter* request_writer_ = nullptr;
+  fdds::DataWriter* trajectory_writer_ = nullptr;
   fdds::DataReader* reply_reader_ = nullptr;
   fdds::DataReader* status_reader_ = nullptr;
   fdds::DataReader* state_reader_ = nullptr;

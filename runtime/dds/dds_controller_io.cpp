@@ -11,6 +11,7 @@
 #include "helix/msg/JointStatePubSubTypes.h"
 #include "helix/msg/MotionReplyPubSubTypes.h"
 #include "helix/msg/MotionRequestPubSubTypes.h"
+#include "helix/msg/TrajectoryRequestPubSubTypes.h"
 
 namespace helix::dds {
 
@@ -23,6 +24,8 @@ constexpr std::chrono::microseconds kPumpPeriod{2000};
 // Requests taken per pump. Each may cost a reliable write (its rejection); 32 of them take well
 // under a tick, in which the loop hands over at most a few replies (the reply queue holds 256).
 constexpr int kRequestsPerPump = 32;
+// Trajectories per pump: each is a conversion of up to 256 waypoints (a few microseconds).
+constexpr int kTrajectoriesPerPump = 4;
 
 template <typename T>
 T* checked(T* entity, const std::string& what) {
@@ -60,6 +63,12 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings
                                 request_reader_qos(), &request_listener_,
                                 fdds::StatusMask::data_available()),
                             "the motion_request reader");
+  set_reason(slots_full_, "busy, " + std::to_string(kTrajectorySlots) + " trajectories wait for the loop");
+  trajectory_reader_ = checked(
+      participant_.subscriber().create_datareader(
+          &participant_.topic<msg::TrajectoryRequestPubSubType>("trajectory_request"), trajectory_reader_qos(),
+          &request_listener_, fdds::StatusMask::data_available()),
+      "the trajectory_request reader");
   self_ = participant_.participant().guid().guidPrefix;
   set_reason(rival_reason_, "another helixd publishes on domain " +
                                 std::to_string(participant_.settings().domain_id) + ", topics " +
@@ -76,12 +85,14 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings
 
 DdsControllerIo::~DdsControllerIo() {
   request_reader_->set_listener(nullptr);
+  trajectory_reader_->set_listener(nullptr);
   reply_writer_->set_listener(nullptr);
   wake_target_.store(nullptr, std::memory_order_release);
   thread_->stop();
   auto& publisher = participant_.publisher();
   if (rival_watch_ != nullptr) rival_watch_->set_listener(nullptr);
   participant_.subscriber().delete_datareader(request_reader_);
+  participant_.subscriber().delete_datareader(trajectory_reader_);
   if (rival_watch_ != nullptr) participant_.subscriber().delete_datareader(rival_watch_);
   publisher.delete_datawriter(state_writer_);
   publisher.delete_datawriter(command_writer_);
@@ -97,7 +108,13 @@ bool DdsControllerIo::transport_fault(runtime::Reason& why) {
 }
 
 bool DdsControllerIo::poll_request(runtime::MotionRequest& request) {
-  return request_queue_.pop(request);
+  if (holding_trajectory_) {  // the controller has copied what it needed from that slot
+    holding_trajectory_ = false;
+    trajectories_released_.fetch_add(1, std::memory_order_release);
+  }
+  if (!request_queue_.pop(request)) return false;
+  holding_trajectory_ = request.kind == RequestKind::kExecuteTrajectory;
+  return true;
 }
 
 void DdsControllerIo::publish_reply(const runtime::MotionReply& reply) {
@@ -239,6 +256,31 @@ bool DdsControllerIo::take_requests(int at_most) {
   return true;
 }
 
+bool DdsControllerIo::take_trajectories(int at_most) {
+  fdds::SampleInfo info;
+  for (int taken = 0; taken < at_most; ++taken) {
+    if (trajectory_reader_->take_next_sample(&trajectory_msg_, &info) != ReturnCode_t::RETCODE_OK) return false;
+    if (!info.valid_data) continue;
+    // helixctl pings before it sends (its reply reader is matched by then), so a trajectory is
+    // never parked: parking would hold a 51 KB sample per client.
+    if (trajectories_queued_ - trajectories_released_.load(std::memory_order_acquire) >= kTrajectorySlots) {
+      reject(trajectory_msg_.id(), slots_full_);
+      continue;
+    }
+    runtime::TrajectoryPayload& slot = trajectory_slots_[trajectories_queued_ % kTrajectorySlots];
+    runtime::MotionRequest request;
+    Reason why{};
+    if (!from_idl(trajectory_msg_, slot, request, why)) {
+      reject(trajectory_msg_.id(), why);
+    } else if (!request_queue_.push(request)) {
+      reject(request.id, queue_full_);
+    } else {
+      ++trajectories_queued_;
+    }
+  }
+  return true;
+}
+
 void DdsControllerIo::pump() {
   // The loop's replies and samples first, then a bounded batch of requests: a backlog of
   // thousands of requests (each rejection a reliable write) must not keep the loop's queues
@@ -248,7 +290,9 @@ void DdsControllerIo::pump() {
     status_writer_changes_ = changes;
     other_daemons_.store(status_writers_.participants_other_than(self_), std::memory_order_release);
   }
-  if (take_requests(kRequestsPerPump)) thread_->wake();
+  const bool more_requests = take_requests(kRequestsPerPump);
+  const bool more_trajectories = take_trajectories(kTrajectoriesPerPump);
+  if (more_requests || more_trajectories) thread_->wake();
 }
 
 }  // namespace helix::dds

@@ -14,7 +14,9 @@
 // wait_for_daemon.
 //
 // Topics, under the participant's prefix: joint_state, joint_command (every tick),
-// controller_status, motion_reply (written here); motion_request (read here). With ROS 2
+// controller_status, motion_reply (written here); motion_request, trajectory_request (read
+// here: a trajectory's waypoints go to one of kTrajectorySlots payloads, the request to the
+// loop points to it, and the slot is free again once the loop polls its next request). With ROS 2
 // settings also rt/joint_states (Ros2JointStates, written from the same DDS thread).
 #pragma once
 
@@ -25,6 +27,7 @@
 #include <memory>
 
 #include "controller/controller_io.hpp"
+#include "loop/off_loop_worker.hpp"
 #include "dds/bridge_queues.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_participant.hpp"
@@ -47,6 +50,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // How long a parked request waits for its client's reply reader before it is taken anyway
   // (a client without one, or one Fast DDS never matches, is still served).
   static constexpr std::chrono::milliseconds kMatchWait{2000};
+  // Trajectories taken from DDS the loop has not yet polled past (about 51 KB each).
+  static constexpr size_t kTrajectorySlots = 4;
 
   // Set-up: creates the writers, the reader and the DDS thread; throws InputError. ros2:
   // publish rt/joint_states too (null: helix's own topics only).
@@ -63,6 +68,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   void publish_status(const runtime::ControllerStatus& status) override;
 
   bool transport_fault(runtime::Reason& why) override;
+  // On this bridge's own worker thread, so a trajectory's planning never delays a tick.
+  bool run_off_loop(runtime::OffLoopJob& job) override { return worker_.submit(job); }
 
   // Any thread.
   // Other participants writing this daemon's controller_status: other daemons on the same
@@ -89,6 +96,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   // Takes up to at_most requests into the loop's queue, rejecting what does not fit; true if
   // it took that many (more may be waiting).
   bool take_requests(int at_most);
+  // Likewise for trajectory_request: into a free slot and the loop's queue, or rejected.
+  bool take_trajectories(int at_most);
   // A wire request whose client can be answered: into the loop's queue, or rejected; a ping
   // is answered here and never reaches the loop.
   void admit(const msg::MotionRequest& wire, const GuidPrefix& client);
@@ -116,6 +125,15 @@ class DdsControllerIo final : public runtime::ControllerIo {
   msg::ControllerStatus status_msg_;
   msg::MotionReply reply_msg_;
   msg::MotionRequest request_msg_;
+  msg::TrajectoryRequest trajectory_msg_;
+  Reason slots_full_{};  // the rejection of a trajectory while every slot is taken
+  // Trajectory payloads: the DDS thread fills slot (queued % kTrajectorySlots) while fewer than
+  // kTrajectorySlots are unreleased; the loop releases them in order, one per poll_request
+  // after the one that returned a trajectory.
+  std::array<runtime::TrajectoryPayload, kTrajectorySlots> trajectory_slots_{};
+  uint64_t trajectories_queued_ = 0;                // DDS thread
+  std::atomic<uint64_t> trajectories_released_{0};  // written by the loop
+  bool holding_trajectory_ = false;                 // loop: the last polled request had one
   Reason queue_full_{};  // the rejection of a request the loop's queue has no room for
   struct Parked {
     msg::MotionRequest wire;
@@ -130,6 +148,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   fdds::DataWriter* command_writer_ = nullptr;
   fdds::DataWriter* status_writer_ = nullptr;
   fdds::DataWriter* reply_writer_ = nullptr;
+  fdds::DataReader* trajectory_reader_ = nullptr;
   fdds::DataReader* request_reader_ = nullptr;
   // Reads nothing: its matches are the other writers of controller_status, i.e. other daemons.
   fdds::DataReader* rival_watch_ = nullptr;
@@ -141,6 +160,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   std::atomic<PumpThread*> wake_target_{nullptr};  // what the listeners wake
   WakeOnData request_listener_{wake_target_};
   MatchedReaders reply_readers_{wake_target_};
+  runtime::OffLoopWorker worker_;
   std::unique_ptr<PumpThread> thread_;  // last: started when everything else exists
 };
 

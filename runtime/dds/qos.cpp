@@ -106,6 +106,14 @@ fdds::DataReaderQos request_reader_qos() {
   return make_qos(fdds::DATAREADER_QOS_DEFAULT, request_shape(kRequestReaderHistory));
 }
 
+fdds::DataWriterQos trajectory_writer_qos() {
+  return make_qos(fdds::DATAWRITER_QOS_DEFAULT, request_shape(kTrajectoryHistory));
+}
+
+fdds::DataReaderQos trajectory_reader_qos() {
+  return make_qos(fdds::DATAREADER_QOS_DEFAULT, request_shape(kTrajectoryHistory));
+}
+
 fdds::DataWriterQos reply_writer_qos() {
   return make_qos(fdds::DATAWRITER_QOS_DEFAULT, reply_shape(kReplyHistoryDepth));
 }

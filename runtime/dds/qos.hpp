@@ -36,6 +36,11 @@ fdds::DataReaderQos stream_reader_qos(int depth = 1);
 fdds::DataWriterQos request_writer_qos();
 fdds::DataReaderQos request_reader_qos();
 
+// trajectory_request: as motion_request, with a short history (its samples are up to 51 KB).
+inline constexpr int kTrajectoryHistory = 8;
+fdds::DataWriterQos trajectory_writer_qos();
+fdds::DataReaderQos trajectory_reader_qos();
+
 // motion_reply: reliable and volatile (helixd answers a request only once it has matched the
 // client's reply reader, see DdsControllerIo); KEEP_LAST kReplyHistoryDepth / kReplyReaderHistory.
 fdds::DataWriterQos reply_writer_qos();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "config/trajectory_csv.hpp"
 #include "config/yaml_reader.hpp"
 #include "controller/request_validation.hpp"
 
@@ -22,10 +23,12 @@ void read_array(const YamlField& f, std::array<double, K>& out, size_t count) {
 RequestKind read_kind(const YamlField& f) {
   const std::string k = f.as_string();
   for (RequestKind kind : {RequestKind::kMoveJoints, RequestKind::kMovePose, RequestKind::kMovePoint,
-                           RequestKind::kStop, RequestKind::kHold, RequestKind::kRecover}) {
+                           RequestKind::kStop, RequestKind::kHold, RequestKind::kRecover,
+                           RequestKind::kExecuteTrajectory}) {
     if (k == to_string(kind)) return kind;
   }
-  f.fail("unknown kind '" + k + "' (expected move_joints, move_pose, move_point, stop, hold or recover)");
+  f.fail("unknown kind '" + k +
+         "' (expected move_joints, move_pose, move_point, stop, hold, recover or execute_trajectory)");
 }
 
 IkMethod read_method(const YamlField& f) {
@@ -37,9 +40,46 @@ IkMethod read_method(const YamlField& f) {
   f.fail("unknown IK method '" + m + "' (expected newton, transpose, redundancy, dls or best)");
 }
 
+// execute_trajectory's `points`: every point the same fields (the CSV's columns).
+std::shared_ptr<TrajectoryPayload> read_points(const YamlField& list) {
+  auto out = std::make_shared<TrajectoryPayload>();
+  if (list.size() > static_cast<size_t>(kMaxTrajectoryPoints)) list.fail("at most 256 points");
+  out->point_count = static_cast<uint16_t>(list.size());
+  for (size_t k = 0; k < list.size(); ++k) {
+    const YamlField p = list.at(k);
+    p.expect_only_keys({"q", "q_deg", "dq", "ddq", "time_from_start"});
+    if (p.has("q") == p.has("q_deg")) p.fail("give q (rad) or q_deg");
+    const YamlField q = p[p.has("q") ? "q" : "q_deg"];
+    const size_t n = q.size();
+    if (n == 0 || n > static_cast<size_t>(kMaxJoints)) q.fail("expected 1 to 8 joint values");
+    if (k == 0) {
+      out->joint_count = static_cast<uint8_t>(n);
+      out->has_velocities = p.has("dq");
+      out->has_accelerations = p.has("ddq");
+      out->has_times = p.has("time_from_start");
+    } else if (n != out->joint_count || p.has("dq") != out->has_velocities ||
+               p.has("ddq") != out->has_accelerations || p.has("time_from_start") != out->has_times) {
+      p.fail("every point needs the fields of the first (q, dq, ddq, time_from_start) with as many joints");
+    }
+    read_array(q, out->q[k], n);
+    if (p.has("q_deg")) {
+      for (size_t i = 0; i < n; ++i) out->q[k][i] *= kDegToRad;
+    }
+    if (out->has_velocities) read_array(p["dq"], out->dq[k], n);
+    if (out->has_accelerations) read_array(p["ddq"], out->ddq[k], n);
+    if (out->has_times) out->time_from_start_s[k] = p["time_from_start"].as_double();
+  }
+  return out;
+}
+
+std::string directory_of(const std::string& file) {
+  const size_t slash = file.find_last_of('/');
+  return slash == std::string::npos ? std::string() : file.substr(0, slash + 1);
+}
+
 ScriptEntry read_entry(const YamlField& e, size_t index) {
   e.expect_only_keys({"tick", "id", "kind", "q_target", "q_target_deg", "speed_scale", "T_target", "ik_method",
-                      "p_goal", "keep_axis", "walls"});
+                      "p_goal", "keep_axis", "walls", "file", "points"});
   ScriptEntry entry;
   const YamlField tick = e["tick"];
   const int t = tick.as_int();
@@ -103,6 +143,18 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     }
     r.wall_count = static_cast<uint8_t>(walls.size());
   }
+  if (e.has("file") && e.has("points")) e["points"].fail("give either file or points");
+  if (e.has("file")) {
+    std::string path = e["file"].as_string();
+    if (!path.empty() && path[0] != '/') path = directory_of(e.file()) + path;
+    auto payload = std::make_shared<TrajectoryPayload>();
+    config::to_payload(config::read_trajectory_csv(path), *payload);
+    entry.trajectory = std::move(payload);
+  } else if (e.has("points")) {
+    entry.trajectory = read_points(e["points"]);
+  } else if (r.kind == RequestKind::kExecuteTrajectory) {
+    throw InputError(e.file(), e.line(), e.path() + ".points", "execute_trajectory needs points or file");
+  }
   return entry;
 }
 
@@ -128,7 +180,9 @@ ScriptIo::ScriptIo(std::vector<ScriptEntry> entries, size_t reply_capacity) : en
 
 bool ScriptIo::poll_request(MotionRequest& request) {
   if (next_ >= entries_.size() || entries_[next_].tick > tick_) return false;
-  request = entries_[next_++].request;
+  const ScriptEntry& e = entries_[next_++];
+  request = e.request;
+  request.trajectory = e.trajectory.get();
   return true;
 }
 

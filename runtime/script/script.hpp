@@ -7,23 +7,31 @@
 //     - {tick: 6000, kind: move_point, p_goal: [0.75, 0, 0.3], keep_axis: true,
 //        walls: [{normal: [0, 0, 1], point: [0, 0, 0.29]}]}
 //     - {tick: 9000, kind: stop}
+//     - {tick: 9500, kind: execute_trajectory, file: wave.csv}   # helixctl run-trajectory's CSV
+//     - {tick: 20000, kind: execute_trajectory, points: [{q_deg: [...], time_from_start: 1.5}, ...]}
 //
 // id defaults to the entry's position (1, 2, ...); q_target (rad) or q_target_deg; its length is
-// the request's joint_count (a wrong count is the controller's to reject). Loading throws
-// InputError with file, line and key.
+// the request's joint_count (a wrong count is the controller's to reject). execute_trajectory
+// takes a trajectory CSV (config/trajectory_csv.hpp; a relative path is relative to the
+// script) or `points`, each with q (rad) or q_deg and optionally dq, ddq (rad/s, rad/s^2) and
+// time_from_start (s), the same fields on every point. Loading throws InputError with file,
+// line and key.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "controller/controller_io.hpp"
+#include "controller/trajectory_payload.hpp"
 
 namespace helix::runtime {
 
 struct ScriptEntry {
   uint64_t tick = 0;
-  MotionRequest request;
+  MotionRequest request;                               // its trajectory pointer is set when released
+  std::shared_ptr<const TrajectoryPayload> trajectory;  // execute_trajectory's waypoints
 };
 
 std::vector<ScriptEntry> load_script(const std::string& file);

@@ -14,6 +14,7 @@ constexpr const char* kDriverState = "driver/joint_state";
 constexpr const char* kDriverCommand = "driver/joint_command";
 const std::vector<std::string> kStreams = {"joint_state", "joint_command", kStatus};
 constexpr const char* kRequest = "motion_request";
+constexpr const char* kTrajectoryRequest = "trajectory_request";
 constexpr const char* kReply = "motion_reply";
 
 // Every domain id helix accepts: ports 7400 + 250 * domain must fit in 16 bits.
@@ -71,7 +72,7 @@ TopicGrants grants_for(Role role) {
       grants.publish.push_back(kReply);
       // controller_status too: helixd watches for a second daemon on its prefix
       // (runtime/dds/daemon_presence.hpp) and faults when one appears.
-      grants.subscribe = {kRequest, kStatus};
+      grants.subscribe = {kRequest, kTrajectoryRequest, kStatus};
       // The external backend: helixd commands the driver and reads its measured state.
       grants.publish.push_back(kDriverCommand);
       grants.subscribe.push_back(kDriverState);
@@ -81,7 +82,7 @@ TopicGrants grants_for(Role role) {
       grants.subscribe = {kDriverCommand};
       break;
     case Role::kOperator:
-      grants.publish = {kRequest};
+      grants.publish = {kRequest, kTrajectoryRequest};
       grants.subscribe = kStreams;
       grants.subscribe.push_back(kReply);
       break;
@@ -109,6 +110,7 @@ std::string governance_xml(const std::string& topic_prefix) {
       << "      <topic_access_rules>\n";
   // The first matching rule applies: the command topics first, then everything else.
   topic_rule(out, topic_prefix + "/" + kRequest, "SIGN", "ENCRYPT");
+  topic_rule(out, topic_prefix + "/" + kTrajectoryRequest, "SIGN", "ENCRYPT");
   topic_rule(out, topic_prefix + "/" + kReply, "SIGN", "ENCRYPT");
   topic_rule(out, "*", "NONE", "SIGN");
   out << "      </topic_access_rules>\n"

@@ -162,6 +162,56 @@ TEST(HelixdOverDds, HelixctlDrivesEveryRequestKind) {
   EXPECT_EQ(daemon.stop(), 0) << daemon.log();
 }
 
+// helixctl run-trajectory: a timed CSV followed (ros2_control's interpolation), an untimed one
+// timed by helix, a refusal before the arm moves naming the waypoint and joint, a file error
+// with its line, a wrong joint count; the stream stays within Franka's checks throughout.
+TEST(HelixdOverDds, HelixctlRunsTrajectoryFiles) {
+  Daemon daemon(165, "t165");
+  const std::string dir = ::testing::TempDir() + "helixd_165/";
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + name) << text;
+    return dir + name;
+  };
+  const std::string timed = write("timed.csv",
+                                  "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7\n"
+                                  "1.0,0.2,0,0,-1.5,0,1.6,0,0.1,0,0,0,0,0,0\n"
+                                  "2.0,0.3,0.1,0,-1.4,0,1.7,0.1,0,0,0,0,0,0,0\n");
+  CommandResult r = run_command(daemon.ctl("run-trajectory " + timed));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  EXPECT_NE(r.output.find("execute_trajectory"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("completed (2 waypoints in 2.0000 s (as timed))"), std::string::npos) << r.output;
+  r = run_command(daemon.ctl("state"));
+  const size_t q_at = r.output.find(" q ");
+  ASSERT_NE(q_at, std::string::npos) << r.output;
+  EXPECT_NEAR(std::stod(r.output.substr(q_at + 3)), 0.3, 1e-3) << r.output;  // the last waypoint's q1
+
+  const std::string untimed = write("untimed.csv", "q1,q2,q3,q4,q5,q6,q7\n0,0,0,-1.5707963,0,1.5707963,0\n");
+  r = run_command(daemon.ctl("run-trajectory --speed 0.5 " + untimed));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("timed by helix, jerk-limited"), std::string::npos) << r.output;
+
+  const std::string soon = write("soon.csv", "t,q1,q2,q3,q4,q5,q6,q7\n0.05,1,0,0,-1.5707963,0,1.5707963,0\n");
+  r = run_command(daemon.ctl("run-trajectory " + soon));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("refused before moving: first_waypoint_unreachable at waypoint 1 of 1, joint 1"), std::string::npos)
+      << r.output;
+
+  const std::string six = write("six.csv", "t,q1,q2,q3,q4,q5,q6\n1,0,0,0,-1.5,0,1.5\n");
+  r = run_command(daemon.ctl("run-trajectory " + six));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the waypoints have 6 joints, the arm has 7"), std::string::npos) << r.output;
+
+  const std::string bad = write("bad.csv", "t,q1,q2,q3,q4,q5,q6,q7\n1,0,0,0,x,0,1.5,0\n");
+  r = run_command(daemon.ctl("run-trajectory " + bad));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.csv:2"), std::string::npos) << r.output;
+
+  r = run_command(daemon.ctl("status"));
+  EXPECT_NE(r.output.find("enforcer cuts 0\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("signal violations 0\n"), std::string::npos) << r.output;
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
 TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
   Daemon daemon(161, "t161");
   ASSERT_EQ(run_command(daemon.ctl("status")).exit_code, 0) << daemon.log();

@@ -279,6 +279,26 @@ uint64_t run_every_kind(AsyncCsvLog* log) {
       }
     }
   }
+  // execute_trajectory: timed, untimed (timed by helix), replaced mid-way, empty (a stop).
+  for (int variant = 0; variant < 3; ++variant) {
+    auto points = std::make_shared<TrajectoryPayload>();
+    points->joint_count = 7;
+    points->point_count = variant == 2 ? 0 : 2;
+    points->has_times = variant == 0;
+    const std::vector<double> a = deg({10, -10, 10, -100, 10, 100, 10}), b = deg({0, 0, 0, -90, 0, 90, 0});
+    for (size_t i = 0; i < 7; ++i) {
+      points->q[0][i] = a[i];
+      points->q[1][i] = b[i];
+    }
+    points->time_from_start_s[0] = 3.0;
+    points->time_from_start_s[1] = 4.0;
+    ScriptEntry e;
+    e.tick = t;
+    e.request = simple(++id, RequestKind::kExecuteTrajectory);
+    e.trajectory = points;
+    script.push_back(e);
+    t += variant == 0 ? 5000 : 1000;
+  }
   script.push_back({t, move_joints(++id, deg({10, 10, 10, -100, 10, 100, 10}))});
   script.push_back({t + 50, move_joints(++id, deg({0, 0, 0, -90, 0, 90, 0}))});
   script.push_back({t + 100, simple(++id, RequestKind::kHold)});

@@ -166,6 +166,7 @@ TEST_F(Keystore, GovernanceClosesTheDomainAndEncryptsTheCommandTopics) {
     EXPECT_EQ(text_of(t->FirstChildElement("enable_write_access_control")), "true") << expression;
   }
   EXPECT_EQ(data_protection["arm1/motion_request"], "ENCRYPT");
+  EXPECT_EQ(data_protection["arm1/trajectory_request"], "ENCRYPT");
   EXPECT_EQ(data_protection["arm1/motion_reply"], "ENCRYPT");
   EXPECT_EQ(data_protection["*"], "SIGN");  // the state, command and status streams
   EXPECT_EQ(data_protection.size(), 3u);
@@ -205,11 +206,11 @@ TEST_F(Keystore, EachRoleIsGrantedItsTopicsAndNothingElse) {
   EXPECT_EQ(daemon.publish, (std::set<std::string>{"arm1/joint_state", "arm1/joint_command",
                                                     "arm1/controller_status", "arm1/motion_reply",
                                                     "arm1/driver/joint_command"}));
-  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request", "arm1/controller_status",
+  EXPECT_EQ(daemon.subscribe, (std::set<std::string>{"arm1/motion_request", "arm1/trajectory_request", "arm1/controller_status",
                                                       "arm1/driver/joint_state"}));
   const Grant op = read_grant(path("op/permissions.xml"));
   EXPECT_EQ(op.subject, "CN=op,OU=operator,O=helix");
-  EXPECT_EQ(op.publish, (std::set<std::string>{"arm1/motion_request"}));
+  EXPECT_EQ(op.publish, (std::set<std::string>{"arm1/motion_request", "arm1/trajectory_request"}));
   EXPECT_EQ(op.subscribe, (std::set<std::string>{"arm1/joint_state", "arm1/joint_command",
                                                   "arm1/controller_status", "arm1/motion_reply"}));
   const Grant obs = read_grant(path("obs/permissions.xml"));
@@ -263,7 +264,8 @@ TEST_F(Keystore, AddSignsANewClientWithTheSameCas) {
                                 path("late/cert.pem")))
                 .exit_code,
             0);
-  EXPECT_EQ(read_grant(path("late/permissions.xml")).publish, (std::set<std::string>{"arm1/motion_request"}));
+  EXPECT_EQ(read_grant(path("late/permissions.xml")).publish,
+            (std::set<std::string>{"arm1/motion_request", "arm1/trajectory_request"}));
   EXPECT_EQ(mode_of(path("late/key.pem")), 0600u);
   EXPECT_EQ(check_problem(profile), "");
 
@@ -405,7 +407,8 @@ TEST(HelixSecurityCommand, InitAddAndCheckFromTheCommandLine) {
   EXPECT_NE(r.output.find("observer carol"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("daemon   helixd"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("profile_name: helix_secure"), std::string::npos) << r.output;
-  EXPECT_EQ(read_grant(dir + "/bob/permissions.xml").publish, (std::set<std::string>{"lab/arm/motion_request"}));
+  EXPECT_EQ(read_grant(dir + "/bob/permissions.xml").publish,
+            (std::set<std::string>{"lab/arm/motion_request", "lab/arm/trajectory_request"}));
 
   r = run_command(helix + "add --dir " + dir + " --observer dave");
   EXPECT_EQ(r.exit_code, 0) << r.output;

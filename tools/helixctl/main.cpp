@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "common/cli_exit.hpp"
+#include "config/trajectory_csv.hpp"
 #include "controller/motion_types.hpp"
+#include "controller/trajectory_payload.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_client.hpp"
 #include "dds/dds_participant.hpp"
@@ -71,6 +73,8 @@ struct Options {
   std::vector<double> point;
   bool keep_axis = false;
   std::vector<std::vector<double>> walls;
+  // run-trajectory
+  std::string trajectory_file;
   // state
   bool follow = false;
   long count = 0;
@@ -170,6 +174,13 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
           r.walls[w].point[i] = o.walls[w][3 + i];
         }
       }
+      break;
+    }
+    case RequestKind::kExecuteTrajectory: {
+      // The waypoints outlive every request this process sends (one).
+      static helix::runtime::TrajectoryPayload points;
+      helix::config::to_payload(helix::config::read_trajectory_csv(o.trajectory_file), points);
+      r.trajectory = &points;
       break;
     }
     default:
@@ -365,6 +376,14 @@ int main(int argc, char** argv) {
   move_point->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
+  auto* run_trajectory = app.add_subcommand(
+      "run-trajectory", "execute a joint trajectory from a CSV file (t,q1..qN[,dq..][,ddq..]; without t: untimed)");
+  run_trajectory->add_option("file", o.trajectory_file, "trajectory CSV, up to 256 waypoints")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_trajectory->add_option("--speed", o.speed, "untimed: fraction of the speed, [0.001, 1]")
+      ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
+
   auto* stop = app.add_subcommand("stop", "decelerate to rest, then hold");
   auto* hold = app.add_subcommand("hold", "hold the current position");
   auto* recover = app.add_subcommand("recover", "clear a fault");
@@ -389,6 +408,7 @@ int main(int argc, char** argv) {
     if (*move_joints) return send(RequestKind::kMoveJoints);
     if (*move_pose) return send(RequestKind::kMovePose);
     if (*move_point) return send(RequestKind::kMovePoint);
+    if (*run_trajectory) return send(RequestKind::kExecuteTrajectory);
     if (*stop) return send(RequestKind::kStop);
     if (*hold) return send(RequestKind::kHold);
     if (*recover) return send(RequestKind::kRecover);

@@ -31,7 +31,7 @@ TopicGrants grants_for(Role role);
 
 // Domains 0..232, every domain helix accepts (dds_settings.hpp: kMaxDomainId).
 // No unauthenticated participants, join access control on, discovery encrypted and
-// liveliness signed; <prefix>/motion_request and motion_reply encrypted (payload) and signed
+// liveliness signed; <prefix>/motion_request, trajectory_request and motion_reply encrypted (payload) and signed
 // (submessages), every other topic access-controlled with signed payloads.
 std::string governance_xml(const std::string& topic_prefix);
 
