@@ -34,6 +34,7 @@ template <int N>
 class TrajectoryPlanning final : public OffLoopJob {
  public:
   using Trajectory = JointTrajectory<N, kMaxTrajectoryPoints>;
+  static constexpr double kCheckAllowance = 1e-6;
 
   // The loop, while !busy(): the waypoints, the state they start from and the limits to plan
   // and check with. Copies the points in use into the planning buffer (about 50 bytes a joint
@@ -74,7 +75,14 @@ class TrajectoryPlanning final : public OffLoopJob {
  protected:
   void run() override {
     result_ = planning().plan(start_, limits_, q_min_, q_max_);
-    if (result_.ok()) result_ = planning().check(limits_, q_min_, q_max_, dt_);
+    // Checked against the limits the plan was made with less the generators' rounding reserve
+    // (the enforcer's, below the model's): a profile at exactly a limit has backward
+    // differences a few 1e-10 of it beyond (controller_impl.hpp, kRoundingReserve).
+    OtgLimits<N> check = limits_;
+    check.v_max *= 1.0 + kCheckAllowance;
+    check.a_max *= 1.0 + kCheckAllowance;
+    check.j_max *= 1.0 + kCheckAllowance;
+    if (result_.ok()) result_ = planning().check(check, q_min_, q_max_, dt_);
   }
 
  private:

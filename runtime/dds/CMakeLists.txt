@@ -94,6 +94,7 @@ add_library(helix_dds STATIC
   conversions.cpp
   daemon_presence.cpp
   ros2_joint_states.cpp
+  ros2_joint_trajectory.cpp
   dds_controller_io.cpp
   dds_arm_backend.cpp
   dds_client.cpp)

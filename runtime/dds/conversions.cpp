@@ -84,6 +84,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   out.rejected_requests(counters.rejected_requests);
   out.refused_requests(counters.refused_requests);
   out.signal_violations(in.signal_violations);
+  out.ros2_trajectories_refused(counters.ros2_trajectories_refused);
 }
 
 void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters) {
@@ -111,6 +112,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   counters.dropped_samples = in.dropped_samples();
   counters.rejected_requests = in.rejected_requests();
   counters.refused_requests = in.refused_requests();
+  counters.ros2_trajectories_refused = in.ros2_trajectories_refused();
 }
 
 void to_idl(const MotionReply& in, msg::MotionReply& out) {

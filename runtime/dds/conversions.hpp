@@ -40,6 +40,7 @@ struct BridgeCounters {
   uint64_t dropped_samples = 0;
   uint64_t rejected_requests = 0;
   uint64_t refused_requests = 0;  // by Fast DDS: the request reader's history was full
+  uint64_t ros2_trajectories_refused = 0;
 };
 void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
             msg::ControllerStatus& out);

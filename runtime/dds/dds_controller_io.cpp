@@ -78,7 +78,10 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings
   rival_watch_ = participant_.subscriber().create_datareader(
       &participant_.topic<msg::ControllerStatusPubSubType>("controller_status"), stream_reader_qos(),
       &status_writers_, fdds::StatusMask::subscription_matched());
-  if (ros2 != nullptr) ros2_joint_states_ = std::make_unique<Ros2JointStates>(participant_, *ros2);
+  if (ros2 != nullptr) {
+    ros2_joint_states_ = std::make_unique<Ros2JointStates>(participant_, *ros2);
+    ros2_joint_trajectory_ = std::make_unique<Ros2JointTrajectory>(participant_, *ros2, &request_listener_);
+  }
   thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
   wake_target_.store(thread_.get(), std::memory_order_release);
 }
@@ -99,6 +102,7 @@ DdsControllerIo::~DdsControllerIo() {
   publisher.delete_datawriter(status_writer_);
   publisher.delete_datawriter(reply_writer_);
   ros2_joint_states_.reset();
+  ros2_joint_trajectory_.reset();
 }
 
 bool DdsControllerIo::transport_fault(runtime::Reason& why) {
@@ -174,11 +178,18 @@ void DdsControllerIo::forward_loop_samples() {
     if (request_reader_->get_sample_rejected_status(refused) == ReturnCode_t::RETCODE_OK) {
       refused_.store(static_cast<uint64_t>(refused.total_count), std::memory_order_relaxed);
     }
-    to_idl(status, {dropped_samples(), rejected_requests(), refused_requests()}, status_msg_);
+    const uint64_t ros2_refused = ros2_joint_trajectory_ ? ros2_joint_trajectory_->refusals() : 0;
+    to_idl(status, {dropped_samples(), rejected_requests(), refused_requests(), ros2_refused}, status_msg_);
     status_writer_->write(&status_msg_);
   }
   runtime::MotionReply reply;
-  while (reply_queue_.pop(reply)) write_reply(reply);
+  while (reply_queue_.pop(reply)) {
+    const bool refusal = reply.kind == ReplyKind::kRejected || reply.kind == ReplyKind::kFailed;
+    if (ros2_joint_trajectory_ && refusal && reply.request_id >= kRos2FirstRequestId) {
+      ros2_joint_trajectory_->refused(reply.reason.data());
+    }
+    write_reply(reply);
+  }
 }
 
 void DdsControllerIo::answer_ping(const msg::MotionRequest& wire,
@@ -256,6 +267,10 @@ bool DdsControllerIo::take_requests(int at_most) {
   return true;
 }
 
+bool DdsControllerIo::trajectory_slot_free() const {
+  return trajectories_queued_ - trajectories_released_.load(std::memory_order_acquire) < kTrajectorySlots;
+}
+
 bool DdsControllerIo::take_trajectories(int at_most) {
   fdds::SampleInfo info;
   for (int taken = 0; taken < at_most; ++taken) {
@@ -263,7 +278,7 @@ bool DdsControllerIo::take_trajectories(int at_most) {
     if (!info.valid_data) continue;
     // helixctl pings before it sends (its reply reader is matched by then), so a trajectory is
     // never parked: parking would hold a 51 KB sample per client.
-    if (trajectories_queued_ - trajectories_released_.load(std::memory_order_acquire) >= kTrajectorySlots) {
+    if (!trajectory_slot_free()) {
       reject(trajectory_msg_.id(), slots_full_);
       continue;
     }
@@ -281,6 +296,23 @@ bool DdsControllerIo::take_trajectories(int at_most) {
   return true;
 }
 
+void DdsControllerIo::take_ros2_trajectories(int at_most) {
+  if (!ros2_joint_trajectory_) return;
+  for (int taken = 0; taken < at_most && trajectory_slot_free(); ++taken) {
+    runtime::TrajectoryPayload& slot = trajectory_slots_[trajectories_queued_ % kTrajectorySlots];
+    if (ros2_joint_trajectory_->take(slot) == Ros2JointTrajectory::Take::kNone) return;
+    runtime::MotionRequest request;
+    request.id = kRos2FirstRequestId + (ros2_requests_++ % (0xFFFFFFFFu - kRos2FirstRequestId));
+    request.kind = RequestKind::kExecuteTrajectory;
+    request.trajectory = &slot;
+    if (!request_queue_.push(request)) {
+      ros2_joint_trajectory_->refused(queue_full_.data());
+    } else {
+      ++trajectories_queued_;
+    }
+  }
+}
+
 void DdsControllerIo::pump() {
   // The loop's replies and samples first, then a bounded batch of requests: a backlog of
   // thousands of requests (each rejection a reliable write) must not keep the loop's queues
@@ -292,6 +324,7 @@ void DdsControllerIo::pump() {
   }
   const bool more_requests = take_requests(kRequestsPerPump);
   const bool more_trajectories = take_trajectories(kTrajectoriesPerPump);
+  take_ros2_trajectories(kTrajectoriesPerPump);
   if (more_requests || more_trajectories) thread_->wake();
 }
 

@@ -17,7 +17,12 @@
 // controller_status, motion_reply (written here); motion_request, trajectory_request (read
 // here: a trajectory's waypoints go to one of kTrajectorySlots payloads, the request to the
 // loop points to it, and the slot is free again once the loop polls its next request). With ROS 2
-// settings also rt/joint_states (Ros2JointStates, written from the same DDS thread).
+// settings also rt/joint_states (Ros2JointStates, written from the same DDS thread) and
+// rt/<controller>/joint_trajectory (Ros2JointTrajectory: read into the trajectory slots as
+// requests with ids from kRos2FirstRequestId up, whose refusals it counts).
+//
+// Request ids: a client picks its own (helixctl: random); ids from kRos2FirstRequestId on
+// belong to ROS 2 trajectories.
 #pragma once
 
 #include <array>
@@ -34,6 +39,7 @@
 #include "dds/matched_readers.hpp"
 #include "dds/pump_thread.hpp"
 #include "dds/ros2_joint_states.hpp"
+#include "dds/ros2_joint_trajectory.hpp"
 
 namespace helix::dds {
 
@@ -52,6 +58,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   static constexpr std::chrono::milliseconds kMatchWait{2000};
   // Trajectories taken from DDS the loop has not yet polled past (about 51 KB each).
   static constexpr size_t kTrajectorySlots = 4;
+  static constexpr uint32_t kRos2FirstRequestId = 0xF0000000u;
 
   // Set-up: creates the writers, the reader and the DDS thread; throws InputError. ros2:
   // publish rt/joint_states too (null: helix's own topics only).
@@ -98,6 +105,9 @@ class DdsControllerIo final : public runtime::ControllerIo {
   bool take_requests(int at_most);
   // Likewise for trajectory_request: into a free slot and the loop's queue, or rejected.
   bool take_trajectories(int at_most);
+  // ROS 2's joint_trajectory likewise (left in its reader while every slot is taken).
+  void take_ros2_trajectories(int at_most);
+  bool trajectory_slot_free() const;
   // A wire request whose client can be answered: into the loop's queue, or rejected; a ping
   // is answered here and never reaches the loop.
   void admit(const msg::MotionRequest& wire, const GuidPrefix& client);
@@ -144,6 +154,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   size_t parked_count_ = 0;
 
   std::unique_ptr<Ros2JointStates> ros2_joint_states_;  // DDS thread; null: ROS 2 off
+  std::unique_ptr<Ros2JointTrajectory> ros2_joint_trajectory_;  // DDS thread; null: ROS 2 off
+  uint32_t ros2_requests_ = 0;  // ROS 2 trajectories passed to the loop so far
   fdds::DataWriter* state_writer_ = nullptr;
   fdds::DataWriter* command_writer_ = nullptr;
   fdds::DataWriter* status_writer_ = nullptr;

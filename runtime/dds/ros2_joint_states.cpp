@@ -31,6 +31,7 @@ Ros2Settings ros2_settings(const config::DaemonConfig& config) {
   }
   settings.frame_id = config.ros2.joint_prefix + config.robot.ros_base_link;
   settings.joint_states_rate_hz = config.ros2.joint_states_rate_hz;
+  settings.controller_name = config.ros2.controller_name;
   return settings;
 }
 

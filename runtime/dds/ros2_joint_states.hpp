@@ -27,6 +27,7 @@ struct Ros2Settings {
   std::vector<std::string> joint_names;  // joint order, prefix included
   std::string frame_id;
   double joint_states_rate_hz = 250.0;
+  std::string controller_name = "joint_trajectory_controller";  // /<controller>/joint_trajectory
 };
 
 // From helixd.yaml's ros2: block and the robot model's ros: names.

@@ -29,6 +29,9 @@
 namespace helix::runtime {
 
 struct ScriptEntry {
+  ScriptEntry() = default;
+  ScriptEntry(uint64_t tick_, const MotionRequest& request_, std::shared_ptr<const TrajectoryPayload> trajectory_ = {})
+      : tick(tick_), request(request_), trajectory(std::move(trajectory_)) {}
   uint64_t tick = 0;
   MotionRequest request;                               // its trajectory pointer is set when released
   std::shared_ptr<const TrajectoryPayload> trajectory;  // execute_trajectory's waypoints

@@ -1,11 +1,12 @@
 // libFuzzer target: raw bytes decoded field by field into a runtime::MotionRequest (any kind,
-// IK method, count, NaN or infinity the wire can carry), then the controller's validation for the
+// IK method, count, NaN or infinity the wire can carry; execute_trajectory's waypoints), then the controller's validation for the
 // Panda with the chapter 3 tool. It must return, with a NUL-terminated reason when it refuses.
 #include <cstdint>
 #include <cstring>
 
 #include "config/robot_model_loader.hpp"
 #include "controller/request_validation.hpp"
+#include "controller/trajectory_payload.hpp"
 #include "helix/kinematics/reach.hpp"
 
 namespace {
@@ -53,6 +54,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (double& p : w.point) p = in.next<double>();
   }
   const Vec3 tip(in.next<double>(), in.next<double>(), in.next<double>());
+  // execute_trajectory's waypoints: any count (the payload holds 256; beyond it must be
+  // refused, never read), joint count, flags and numbers; the first 4 points from the input.
+  static TrajectoryPayload points;
+  if (r.kind == RequestKind::kExecuteTrajectory && (in.next<uint8_t>() & 1) != 0) {
+    points.point_count = in.next<uint16_t>();
+    points.joint_count = in.next<uint8_t>();
+    const uint8_t flags = in.next<uint8_t>();
+    points.has_times = (flags & 1) != 0;
+    points.has_velocities = (flags & 2) != 0;
+    points.has_accelerations = (flags & 4) != 0;
+    for (size_t k = 0; k < 4; ++k) {
+      points.time_from_start_s[k] = in.next<double>();
+      for (double& q : points.q[k]) q = in.next<double>();
+      for (double& v : points.dq[k]) v = in.next<double>();
+      for (double& a : points.ddq[k]) a = in.next<double>();
+    }
+    r.trajectory = &points;
+  }
   Reason reason;
   std::memset(reason.data(), 'x', reason.size());
   if (!validate_request<7>(r, model.q_min_rad, model.q_max_rad, tip, reach, reason)) {

@@ -161,6 +161,72 @@ TEST_F(CycloneSubscriber, ReceivesJointStatesWithFrankasNamesWhileHelixdMoves) {
   EXPECT_GT(now_ns - samples.back().stamp_ns, 0);
 }
 
+// The measured q from helixctl state ("... q q1 q2 ... dq ...").
+std::vector<double> measured_q(int domain, const std::string& prefix) {
+  const testing::CommandResult r = run_command(kBin + "/helixctl --domain " + std::to_string(domain) + " --prefix " +
+                                               prefix + " --timeout 20 state");
+  std::vector<double> q;
+  const size_t at = r.output.find(" q ");
+  if (r.exit_code != 0 || at == std::string::npos) return q;
+  std::istringstream in(r.output.substr(at + 3));
+  double v = 0.0;
+  while (q.size() < 7 && in >> v) q.push_back(v);
+  return q;
+}
+
+testing::CommandResult publish_trajectory(int domain, const std::string& names, const std::string& points) {
+  return run_command(kBin + "/cyclone_joint_trajectory_publisher --domain " + std::to_string(domain) + " --config " +
+                     kCycloneConfig + " --controller joint_trajectory_controller --names " + names + " " + points);
+}
+
+// A Cyclone DDS publisher (as rmw_cyclonedds would publish for ros2 topic pub or MoveIt's
+// trajectory execution) sends trajectory_msgs/JointTrajectory to
+// /joint_trajectory_controller/joint_trajectory with the joints in another order: the arm
+// arrives. An unknown joint and a trajectory beyond the limits are refused, counted in the
+// status and printed by helixd.
+TEST_F(CycloneSubscriber, PublishesAJointTrajectoryAndTheArmArrives) {
+  Helixd helixd("trajectory", 206, "t206");
+  ASSERT_EQ(measured_q(206, "t206").size(), 7u) << helixd.process().log();
+  // Joint 7 first; the values in degrees are the model order's {10, -10, 5, -100, 0, 95, 20}.
+  const std::string names = "panda_joint7,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6";
+  const double goal_deg[7] = {10, -10, 5, -100, 0, 95, 20};
+  const auto point = [&](double t, double share) {
+    std::string p = std::to_string(t) + "," + std::to_string(share * goal_deg[6] * kDeg);
+    const double start_deg[7] = {0, 0, 0, -90, 0, 90, 0};
+    for (int i = 0; i < 6; ++i) {
+      p += "," + std::to_string((start_deg[i] + share * (goal_deg[i] - start_deg[i])) * kDeg);
+    }
+    return p;
+  };
+  testing::CommandResult sent = publish_trajectory(206, names, point(1.0, 0.5) + " " + point(2.0, 1.0));
+  ASSERT_EQ(sent.exit_code, 0) << sent.output;
+  std::vector<double> q;
+  bool arrived = false;
+  for (int attempt = 0; attempt < 40 && !arrived; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    q = measured_q(206, "t206");
+    arrived = q.size() == 7;
+    for (size_t i = 0; i < q.size(); ++i) arrived = arrived && std::abs(q[i] - goal_deg[i] * kDeg) < 2e-3;
+  }
+  EXPECT_TRUE(arrived) << helixd.process().log();
+
+  sent = publish_trajectory(206, "elbow,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6",
+                            "1,0,0,0,0,-1.5,0,1.5");
+  ASSERT_EQ(sent.exit_code, 0) << sent.output;
+  EXPECT_TRUE(wait_for_text(helixd.process(), "trajectory refused: unknown joint 'elbow'", std::chrono::seconds(10)))
+      << helixd.process().log();
+  // Joint 1 by a radian in 50 ms: refused by the controller before the arm moves.
+  sent = publish_trajectory(206, names, "0.05,0.349,1.175,-0.175,0.087,-1.745,0,1.658");
+  ASSERT_EQ(sent.exit_code, 0) << sent.output;
+  EXPECT_TRUE(wait_for_text(helixd.process(), "trajectory refused: trajectory refused before moving",
+                            std::chrono::seconds(10)))
+      << helixd.process().log();
+  const testing::CommandResult status =
+      run_command(kBin + "/helixctl --domain 206 --prefix t206 --timeout 20 status");
+  EXPECT_NE(status.output.find("ros2 trajectories refused 2\n"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("signal violations 0\n"), std::string::npos) << status.output;
+}
+
 TEST_F(CycloneSubscriber, FindsHelixdOnRosDomainId) {
   // helixd's file says domain 0; ROS_DOMAIN_ID moves it (and helixctl, which gets no --domain).
   setenv("ROS_DOMAIN_ID", "204", 1);

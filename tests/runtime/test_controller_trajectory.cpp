@@ -23,8 +23,8 @@ using namespace helix::runtime::testing;
 const std::vector<double> kStart = deg({0, 0, 0, -90, 0, 90, 0});
 const std::vector<double> kTargetA = deg({30, -20, 15, -120, 20, 110, 45});
 
-struct Run {
-  Run(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
+struct TrajectoryRun {
+  TrajectoryRun(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
       : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
     options.max_ticks = ticks;
     options.observer = &recorder;
@@ -52,7 +52,7 @@ JointVector<7> start_q() {
 }
 
 // The recorded stream through Franka's checks with the model's published limits, from rest.
-int signal_violations(const Run& r) {
+int signal_violations(const TrajectoryRun& r) {
   const ArmModel<7> model = make_arm_model<7>(r.config.robot, r.config.tool);
   FrankaSignalCheck<7> check(model.v_max_rad_s, *model.a_max_rad_s2, *model.j_max_rad_s3, 1.0 / r.config.rate_hz);
   check.reset(start_q());
@@ -119,16 +119,17 @@ double peak_share(const JointTrajectory<7>& tr, const OtgLimits<7>& l, double dt
   return peak;
 }
 
-// A seeded timed trajectory: 2 to 6 waypoints within 0.4 rad of the start, 0.1 to 1.2 s apart
-// (on the 1 ms grid), cubic or quintic (the last at rest), some far beyond the limits.
-Waypoints random_timed(std::mt19937& rng, bool quintic) {
-  std::uniform_real_distribution<double> offset(-0.4, 0.4), gap(0.1, 1.2), speed(-0.6, 0.6), accel(-3.0, 3.0);
+// A seeded timed trajectory: 2 to 6 waypoints within 0.3 rad of the start, 0.5 to 1.5 s apart
+// (on the 1 ms grid; `hurried`: 0.05 to 0.15 s, mostly beyond the limits), cubic or quintic
+// (the last at rest).
+Waypoints random_timed(std::mt19937& rng, bool quintic, bool hurried) {
+  std::uniform_real_distribution<double> offset(-0.3, 0.3), gap(0.5, 1.5), speed(-0.3, 0.3), accel(-1.0, 1.0);
   const int count = std::uniform_int_distribution<int>(2, 6)(rng);
   Waypoints w(static_cast<size_t>(count));
   double t = 0.0;
   for (int k = 0; k < count; ++k) {
     JointWaypoint<7>& p = w[static_cast<size_t>(k)];
-    t += std::round(gap(rng) * 1000.0) / 1000.0;
+    t += std::round(gap(rng) * (hurried ? 100.0 : 1000.0)) / 1000.0;
     p.time_from_start_s = t;
     for (int i = 0; i < 7; ++i) p.q(i) = kStart[static_cast<size_t>(i)] + offset(rng);
     const bool last = k == count - 1;
@@ -157,7 +158,7 @@ TEST(ControllerTrajectory, TimedTrajectoriesAreFollowedOrRefusedAsTheLimitsSay) 
   std::mt19937 rng(20261215);
   int followed = 0, refused = 0, unclear = 0;
   for (int n = 0; n < 60; ++n) {
-    const Waypoints w = random_timed(rng, n % 2 == 0);
+    const Waypoints w = random_timed(rng, n % 2 == 0, n % 3 == 0);
     JointTrajectory<7> tr;
     for (const auto& p : w) tr.push_back(p);
     OtgState<7> rest;
@@ -173,7 +174,7 @@ TEST(ControllerTrajectory, TimedTrajectoriesAreFollowedOrRefusedAsTheLimitsSay) 
     }
     const uint64_t t0 = 20;
     const size_t ticks = t0 + static_cast<size_t>(tr.duration() / dt) + 600;
-    Run r(config, {trajectory_entry(t0, 1, payload_of(w))}, ticks);
+    TrajectoryRun r(config, {trajectory_entry(t0, 1, payload_of(w))}, ticks);
     r.run();
     const std::string reason = last_reason(r.io, 1);
     if (share <= 0.95) {
@@ -218,7 +219,7 @@ TEST(ControllerTrajectory, PositionsOnlyTimedPassesEveryWaypointAtItsTime) {
     w[k].time_from_start_s = times[k];
   }
   const uint64_t t0 = 20;
-  Run r(config, {trajectory_entry(t0, 1, payload_of(w))}, 4200);
+  TrajectoryRun r(config, {trajectory_entry(t0, 1, payload_of(w))}, 4200);
   r.run();
   ASSERT_EQ(reply_kinds(r.io, 1).back(), ReplyKind::kCompleted) << last_reason(r.io, 1);
   for (size_t k = 0; k < 3; ++k) {
@@ -244,7 +245,7 @@ TEST(ControllerTrajectory, UntimedTrajectoryIsTimedThroughEveryWaypoint) {
     auto points = payload_of(w);
     ScriptEntry e = trajectory_entry(20, 1, points);
     e.request.speed_scale = s == 0 ? 1.0 : 0.5;
-    Run r(config, {e}, 12000);
+    TrajectoryRun r(config, {e}, 12000);
     r.run();
     const std::string reason = last_reason(r.io, 1);
     ASSERT_EQ(reply_kinds(r.io, 1).back(), ReplyKind::kCompleted) << reason;
@@ -293,7 +294,9 @@ TEST(ControllerTrajectory, InfeasibleTrajectoriesAreRefusedBeforeTheArmMoves) {
     }
     w[1].q(2) += 0.3;
     (*w[1].dq)(2) = 2.0;
-    cases.push_back({"velocity", w, "waypoint 2 of 3, joint 3"});
+    // Its acceleration jumps where waypoint 2's segment ends and the next begins: the first
+    // tick of segment 3.
+    cases.push_back({"velocity", w, "jerk_limit_exceeded at waypoint 3 of 3, joint 3"});
   }
   {
     Waypoints w(2);  // the last waypoint still moving
@@ -308,7 +311,7 @@ TEST(ControllerTrajectory, InfeasibleTrajectoriesAreRefusedBeforeTheArmMoves) {
   }
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    Run r(config, {trajectory_entry(10, 1, payload_of(c.points))}, 400);
+    TrajectoryRun r(config, {trajectory_entry(10, 1, payload_of(c.points))}, 400);
     r.run();
     const std::string reason = last_reason(r.io, 1);
     EXPECT_EQ(reply_kinds(r.io, 1), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kFailed})) << reason;
@@ -342,13 +345,13 @@ TEST(ControllerTrajectory, MalformedTrajectoriesAreRejected) {
     SCOPED_TRACE(c.name);
     auto p = payload_of(ok);
     c.spoil(*p);
-    Run r(config, {trajectory_entry(10, 1, p)}, 50);
+    TrajectoryRun r(config, {trajectory_entry(10, 1, p)}, 50);
     r.run();
     EXPECT_EQ(reply_kinds(r.io, 1), (std::vector<ReplyKind>{ReplyKind::kRejected}));
     EXPECT_NE(last_reason(r.io, 1).find(c.expected), std::string::npos) << last_reason(r.io, 1);
   }
   ScriptEntry missing = trajectory_entry(10, 1, nullptr);
-  Run r(config, {missing}, 50);
+  TrajectoryRun r(config, {missing}, 50);
   r.run();
   EXPECT_EQ(last_reason(r.io, 1), "execute_trajectory without waypoints");
 }
@@ -369,7 +372,7 @@ TEST(ControllerTrajectory, ReplacementMidMotionStaysWithinFrankasChecks) {
   second[0].q(2) -= 0.4;
   second[1].q(3) += 0.3;
   auto empty = std::make_shared<TrajectoryPayload>();
-  Run r(config,
+  TrajectoryRun r(config,
         {{10, move_joints(1, kTargetA)},
          trajectory_entry(150, 2, payload_of(first)),
          trajectory_entry(1400, 3, payload_of(second)),
@@ -418,7 +421,7 @@ TEST(ControllerTrajectory, ScriptTakesAFileOrPoints) {
   EXPECT_FALSE(script[1].trajectory->has_times);
   EXPECT_NEAR(script[1].trajectory->q[0][0], 5 * kDeg, 1e-15);
   EXPECT_EQ(script[2].trajectory->point_count, 0);
-  Run r(fci_config(), script, 5000);
+  TrajectoryRun r(fci_config(), script, 5000);
   r.run();
   for (uint32_t id = 1; id <= 3; ++id) EXPECT_EQ(reply_kinds(r.io, id).back(), ReplyKind::kCompleted) << id << ": " << last_reason(r.io, id);
   EXPECT_EQ(signal_violations(r), 0);

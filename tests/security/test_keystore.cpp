@@ -169,7 +169,7 @@ TEST_F(Keystore, GovernanceClosesTheDomainAndEncryptsTheCommandTopics) {
   EXPECT_EQ(data_protection["arm1/trajectory_request"], "ENCRYPT");
   EXPECT_EQ(data_protection["arm1/motion_reply"], "ENCRYPT");
   EXPECT_EQ(data_protection["*"], "SIGN");  // the state, command and status streams
-  EXPECT_EQ(data_protection.size(), 3u);
+  EXPECT_EQ(data_protection.size(), 4u);
 }
 
 struct Grant {

@@ -11,6 +11,7 @@
 // --spin-margin-us overrides the config's spin_margin_us. Prints the load average before and
 // after each run. A plain executable, not a test: timing depends on the machine.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,7 @@
 #include "config/daemon_config.hpp"
 #include "controller/controller.hpp"
 #include "daemon/daemon.hpp"
+#include "loop/off_loop_worker.hpp"
 #include "helix/input_error.hpp"
 
 namespace {
@@ -73,9 +75,11 @@ class CyclingIo final : public ControllerIo {
   void publish_joint_state(const JointStateSample& state) override { tick_ = state.sequence; }
   void publish_joint_command(const JointCommandSample&) override {}
   void publish_status(const ControllerStatus&) override {}
+  // As helixd's DDS bridge does: a trajectory is planned on a worker thread, not in the tick.
+  bool run_off_loop(OffLoopJob& job) override { return worker_.submit(job); }
 
   void print_outcomes() const {
-    for (size_t k = 0; k < 6; ++k) {
+    for (size_t k = 0; k < completed_.size(); ++k) {
       if (completed_[k] + failed_[k] + rejected_[k] == 0) continue;
       std::printf("  %-12s completed %llu, failed %llu, rejected %llu\n", to_string(static_cast<RequestKind>(k)),
                   static_cast<unsigned long long>(completed_[k]), static_cast<unsigned long long>(failed_[k]),
@@ -92,7 +96,9 @@ class CyclingIo final : public ControllerIo {
   uint64_t sent_tick_ = 0;
   uint64_t done_tick_ = 0;
   bool previous_done_ = true;
-  std::array<uint64_t, 6> completed_{}, failed_{}, rejected_{};
+  static constexpr size_t kKinds = static_cast<size_t>(RequestKind::kExecuteTrajectory) + 1;
+  std::array<uint64_t, kKinds> completed_{}, failed_{}, rejected_{};
+  OffLoopWorker worker_;
 };
 
 MotionRequest joints(const std::vector<double>& q_deg, double speed_scale) {
@@ -120,6 +126,28 @@ std::vector<CyclingIo::Step> request_cycle() {
   stop.kind = RequestKind::kStop;
   MotionRequest hold;
   hold.kind = RequestKind::kHold;
+  // execute_trajectory: 12 waypoints around the start, timed (quintic, 0.4 s apart) and
+  // untimed (timed by helix); their payloads live as long as the program.
+  static TrajectoryPayload timed, untimed;
+  for (TrajectoryPayload* t : {&timed, &untimed}) {
+    t->point_count = 12;
+    t->joint_count = 7;
+    t->has_times = t == &timed;
+    t->has_velocities = t->has_accelerations = t == &timed;
+    const double start_deg[7] = {0, 0, 0, -90, 0, 90, 0};
+    for (size_t k = 0; k < 12; ++k) {
+      const double phase = 2.0 * M_PI * static_cast<double>(k + 1) / 12.0;
+      t->time_from_start_s[k] = 0.4 * static_cast<double>(k + 1);
+      for (size_t i = 0; i < 7; ++i) {
+        t->q[k][i] = (start_deg[i] + 15.0 * std::sin(phase + static_cast<double>(i))) * kDeg;
+        t->dq[k][i] = t->ddq[k][i] = 0.0;
+      }
+    }
+  }
+  MotionRequest timed_request, untimed_request;
+  timed_request.kind = untimed_request.kind = RequestKind::kExecuteTrajectory;
+  timed_request.trajectory = &timed;
+  untimed_request.trajectory = &untimed;
   return {
       {joints({20, -10, 10, -100, 10, 100, 20}, 0.5)},
       {pose},
@@ -128,6 +156,8 @@ std::vector<CyclingIo::Step> request_cycle() {
       {stop, false, 250},
       {hold},
       {joints({0, 0, 0, -90, 0, 90, 0}, 1.0)},
+      {timed_request},
+      {untimed_request},
   };
 }
 

@@ -325,6 +325,7 @@ int show_status(const Options& o) {
               static_cast<unsigned long long>(counters.dropped_samples),
               static_cast<unsigned long long>(counters.rejected_requests),
               static_cast<unsigned long long>(counters.refused_requests));
+  std::printf("ros2 trajectories refused %llu\n", static_cast<unsigned long long>(counters.ros2_trajectories_refused));
   return kExitDone;
 }
 
