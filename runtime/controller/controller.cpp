@@ -13,6 +13,7 @@ const char* category_name(int category) {
     case kCategoryRecover: return "recover";
     case kCategoryFault: return "fault";
     case kCategoryExecuteTrajectory: return "execute_trajectory";
+    case kCategoryMoveLinear: return "move_linear";
   }
   return "unknown";
 }

@@ -3,7 +3,7 @@
 // backend) and publishes state, command, replies and status.
 //
 // States: idle (at rest, no request), moving (move_joints / move_pose / move_point /
-// execute_trajectory active),
+// execute_trajectory / move_linear active),
 // holding (after stop or hold), fault (backend error, stale state, N consecutive overruns or
 // a non-finite value anywhere: the arm is braked to rest and held, and the reason kept until
 // recover).
@@ -49,6 +49,7 @@ enum TickCategory : int {
   kCategoryRecover = 6,
   kCategoryFault = 7,
   kCategoryExecuteTrajectory = 8,
+  kCategoryMoveLinear = 9,
 };
 const char* category_name(int category);
 
@@ -64,7 +65,7 @@ template <int N>
 class Controller {
  public:
   Controller(const config::DaemonConfig& config, ArmBackend& backend, ControllerIo& io);
-  ~Controller();  // waits for a trajectory still being planned off the loop
+  ~Controller();  // waits for a trajectory or line still being planned off the loop
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 
@@ -141,6 +142,8 @@ class Controller {
   FrankaSignalCheck<N> signal_check_;
   TrajectoryPayload trajectory_points_{};     // the execute_trajectory request's waypoints
   TrajectoryPlanning<N> trajectory_planning_;  // its plan, made off the loop
+  CartesianLimits cartesian_limits_;           // move_linear's
+  LinearPlanning<N> linear_planning_;          // move_linear's joint stream, made off the loop
 
   ControllerState state_ = ControllerState::kIdle;
   Reason fault_reason_{};

@@ -76,7 +76,9 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
       status_every_ticks_(std::max(1, static_cast<int>(std::lround(config.rate_hz / config.status_rate_hz)))),
       stale_limit_ticks_(std::max<int64_t>(1, std::llround(config.stale_state_timeout_s * config.rate_hz))),
       otg_limits_(detail::generator_limits(model_, config, enforcer_.limits())),
-      signal_check_(detail::make_signal_check(model_, otg_limits_, dt_)) {
+      signal_check_(detail::make_signal_check(model_, otg_limits_, dt_)),
+      cartesian_limits_(CartesianLimits::franka()),
+      linear_planning_(config.rate_hz) {
   if (backend.joint_count() != N) {
     throw InputError(config.source, 0, "backend",
                      "the arm backend has " + std::to_string(backend.joint_count()) +
@@ -88,7 +90,9 @@ Controller<N>::Controller(const config::DaemonConfig& config, ArmBackend& backen
 template <int N>
 Controller<N>::~Controller() {
   // The worker may still be writing into trajectory_planning_.
-  while (trajectory_planning_.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (trajectory_planning_.busy() || linear_planning_.busy()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 template <int N>
@@ -293,6 +297,9 @@ void Controller<N>::start_active(const MotionRequest& request) {
       copy_points(*request.trajectory, trajectory_points_);
       a.motion.template emplace<TrajectoryMove<N>>(trajectory_points_, request.speed_scale, trajectory_planning_, io_);
       break;
+    case RequestKind::kMoveLinear:
+      a.motion.template emplace<LinearMove<N>>(request, model_inside_margin_, cartesian_limits_, linear_planning_, io_);
+      break;
     case RequestKind::kHold:
     case RequestKind::kRecover:
       break;
@@ -465,6 +472,7 @@ int Controller<N>::category() const {
   if (state_ == ControllerState::kFault) return kCategoryFault;
   if (!active_) return kCategoryIdle;
   if (active_->request.kind == RequestKind::kExecuteTrajectory) return kCategoryExecuteTrajectory;
+  if (active_->request.kind == RequestKind::kMoveLinear) return kCategoryMoveLinear;
   return static_cast<int>(active_->request.kind) + 1;
 }
 

@@ -17,6 +17,7 @@ inline const char* to_string(RequestKind kind) {
     case RequestKind::kHold: return "hold";
     case RequestKind::kRecover: return "recover";
     case RequestKind::kExecuteTrajectory: return "execute_trajectory";
+    case RequestKind::kMoveLinear: return "move_linear";
   }
   return "unknown";
 }
@@ -53,7 +54,7 @@ inline const char* to_string(IkMethod method) {
 }
 
 inline bool is_known(RequestKind kind) {
-  return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kExecuteTrajectory);
+  return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kMoveLinear);
 }
 inline bool is_known(IkMethod method) {
   return static_cast<uint8_t>(method) <= static_cast<uint8_t>(IkMethod::kBest);

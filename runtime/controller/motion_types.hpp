@@ -18,7 +18,9 @@ using Reason = std::array<char, kReasonLength>;  // NUL-terminated text
 // full-speed duration (a typo, not a wish: 1e-300 was once accepted and never finished).
 inline constexpr double kMinSpeedScale = 1e-3;
 
-enum class RequestKind : uint8_t { kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover, kExecuteTrajectory };
+enum class RequestKind : uint8_t {
+  kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover, kExecuteTrajectory, kMoveLinear
+};
 enum class IkMethod : uint8_t { kNewton, kTranspose, kRedundancy, kDls, kBest };
 
 struct TrajectoryPayload;  // controller/trajectory_payload.hpp
@@ -34,7 +36,7 @@ struct MotionRequest {
   uint8_t joint_count = 0;                    // move_joints: length of q_target
   std::array<double, kMaxJoints> q_target{};  // move_joints, rad
   double speed_scale = 1.0;                   // (0, 1], fraction of the velocity limits
-  std::array<double, 16> T_target{};          // move_pose, row-major 4x4
+  std::array<double, 16> T_target{};          // move_pose, move_linear: row-major 4x4
   IkMethod ik_method = IkMethod::kBest;       // move_pose
   std::array<double, 3> p_goal{};             // move_point, m
   bool keep_axis = false;                     // move_point

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "controller/joint_move.hpp"
+#include "controller/linear_move.hpp"
 #include "controller/point_move.hpp"
 #include "controller/pose_move.hpp"
 #include "controller/stop_move.hpp"
@@ -15,7 +16,8 @@ namespace helix::runtime {
 
 // std::monostate: no motion (the state before one is begun in place).
 template <int N>
-using Motion = std::variant<std::monostate, JointMove<N>, PoseMove<N>, PointMove<N>, StopMove<N>, TrajectoryMove<N>>;
+using Motion = std::variant<std::monostate, JointMove<N>, PoseMove<N>, PointMove<N>, StopMove<N>, TrajectoryMove<N>,
+                            LinearMove<N>>;
 
 template <int N>
 MotionStatus step_motion(Motion<N>& motion, const MotionTick<N>& tick, JointVector<N>& q_next, Reason& why) {

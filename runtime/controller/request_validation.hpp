@@ -113,7 +113,8 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
     return false;
   }
   const bool moves = request.kind == RequestKind::kMoveJoints || request.kind == RequestKind::kMovePose ||
-                     request.kind == RequestKind::kMovePoint || request.kind == RequestKind::kExecuteTrajectory;
+                     request.kind == RequestKind::kMovePoint || request.kind == RequestKind::kExecuteTrajectory ||
+                     request.kind == RequestKind::kMoveLinear;
   if (moves && !(request.speed_scale >= kMinSpeedScale && request.speed_scale <= 1.0)) {
     set_reason(reason, "speed_scale %g is outside [%g, 1] (a fraction of the velocity limits)", request.speed_scale,
                kMinSpeedScale);
@@ -140,8 +141,13 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
       }
       return true;
     }
-    case RequestKind::kMovePose: {
-      if (!is_known(request.ik_method)) {
+    case RequestKind::kMovePose:
+    case RequestKind::kMoveLinear: {
+      if (request.kind == RequestKind::kMoveLinear && N < 6) {
+        set_reason(reason, "move_linear keeps the tool's orientation too: it needs 6 or more joints, the arm has %d", N);
+        return false;
+      }
+      if (request.kind == RequestKind::kMovePose && !is_known(request.ik_method)) {
         set_reason(reason, "unknown IK method %u (known: newton, transpose, redundancy, dls, best)",
                    static_cast<unsigned>(request.ik_method));
         return false;

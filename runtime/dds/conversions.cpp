@@ -201,6 +201,7 @@ bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
       }
       break;
     case RequestKind::kMovePose:
+    case RequestKind::kMoveLinear:
       if (!finite_all(out.T_target.data(), 16)) {
         set_reason(why, "T_target has a non-finite entry");
         return false;

@@ -21,7 +21,7 @@
 
 namespace helix::runtime {
 
-inline constexpr int kTickCategories = 9;  // compute time is kept per category (request kind)
+inline constexpr int kTickCategories = 10;  // compute time is kept per category (request kind)
 
 struct LoopCounters {
   uint64_t ticks = 0;

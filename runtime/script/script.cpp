@@ -24,11 +24,11 @@ RequestKind read_kind(const YamlField& f) {
   const std::string k = f.as_string();
   for (RequestKind kind : {RequestKind::kMoveJoints, RequestKind::kMovePose, RequestKind::kMovePoint,
                            RequestKind::kStop, RequestKind::kHold, RequestKind::kRecover,
-                           RequestKind::kExecuteTrajectory}) {
+                           RequestKind::kExecuteTrajectory, RequestKind::kMoveLinear}) {
     if (k == to_string(kind)) return kind;
   }
   f.fail("unknown kind '" + k +
-         "' (expected move_joints, move_pose, move_point, stop, hold, recover or execute_trajectory)");
+         "' (expected move_joints, move_pose, move_linear, move_point, stop, hold, recover or execute_trajectory)");
 }
 
 IkMethod read_method(const YamlField& f) {
@@ -122,8 +122,8 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     } else {
       f.fail("expected 4 rows of 4 numbers (or 16 numbers, row-major)");
     }
-  } else if (r.kind == RequestKind::kMovePose) {
-    throw InputError(e.file(), e.line(), e.path() + ".T_target", "move_pose needs T_target");
+  } else if (r.kind == RequestKind::kMovePose || r.kind == RequestKind::kMoveLinear) {
+    throw InputError(e.file(), e.line(), e.path() + ".T_target", std::string(to_string(r.kind)) + " needs T_target");
   }
   if (e.has("ik_method")) r.ik_method = read_method(e["ik_method"]);
   if (e.has("p_goal")) {

@@ -4,6 +4,7 @@
 //   requests:
 //     - {tick: 0, id: 1, kind: move_joints, q_target_deg: [0, -30, 0, -120, 0, 90, 45], speed_scale: 0.5}
 //     - {tick: 3000, kind: move_pose, ik_method: dls, T_target: [[1,0,0,0.3], [0,-1,0,0], [0,0,-1,0.5], [0,0,0,1]]}
+//     - {tick: 4500, kind: move_linear, speed_scale: 0.5, T_target: [[1,0,0,0.4], [0,-1,0,0], [0,0,-1,0.4], [0,0,0,1]]}
 //     - {tick: 6000, kind: move_point, p_goal: [0.75, 0, 0.3], keep_axis: true,
 //        walls: [{normal: [0, 0, 1], point: [0, 0, 0.29]}]}
 //     - {tick: 9000, kind: stop}

@@ -16,7 +16,7 @@ helix_add_test(runtime_core_test
   SOURCES test_latency_histogram.cpp test_fixed_rate_loop.cpp test_limit_enforcer.cpp test_daemon_config.cpp
     test_ros2_config.cpp
   LIBS helix::runtime)
-helix_add_test(controller_test SOURCES test_controller.cpp test_controller_signals.cpp test_controller_trajectory.cpp test_jerk_brake.cpp test_script.cpp LIBS helix::runtime)
+helix_add_test(controller_test SOURCES test_controller.cpp test_controller_signals.cpp test_controller_trajectory.cpp test_controller_linear.cpp test_jerk_brake.cpp test_script.cpp LIBS helix::runtime)
 # URDF arms (tests/urdf) in helixd: the daemon config and sim-time sessions on 4, 6 and 7 joints.
 helix_add_test(urdf_arm_test SOURCES test_urdf_arm.cpp LIBS helix::runtime)
 add_dependencies(controller_test helixd)

@@ -10,7 +10,10 @@
 #include "backend/simulated_arm.hpp"
 #include "config/daemon_config.hpp"
 #include "config/robot_model_loader.hpp"
+#include "clock/clock.hpp"
 #include "daemon/daemon.hpp"
+#include "helix/kinematics/arm_model.hpp"
+#include "loop/stop_flag.hpp"
 #include "script/script.hpp"
 
 namespace helix::runtime::testing {
@@ -74,6 +77,35 @@ class FaultyArm final : public ArmBackend {
   SimulatedArm arm_;
   double lag_s_;
   uint64_t reads_ = 0;
+};
+
+// One scripted run on simulated time (run_daemon: the code path of helixd --sim-time) with
+// every tick recorded; the arm is a FaultyArm the test may break.
+struct ScriptedRun {
+  ScriptedRun(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
+      : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
+    options.max_ticks = ticks;
+    options.observer = &recorder;
+    options.counters_out = &counters;
+  }
+  int run() { return run_daemon(config, clock, io, arm, stop, options); }
+  const TickRecord& at(size_t tick) const { return recorder.records.at(tick); }
+  // The first N joints of tick t's command.
+  template <int N = 7>
+  JointVector<N> q_cmd(size_t tick) const {
+    JointVector<N> v;
+    for (int i = 0; i < N; ++i) v(i) = at(tick).q_cmd[static_cast<size_t>(i)];
+    return v;
+  }
+
+  config::DaemonConfig config;
+  ScriptIo io;
+  FaultyArm arm;
+  Recorder recorder;
+  SimulatedClock clock;
+  StopFlag stop;
+  DaemonOptions options;
+  LoopCounters counters;
 };
 
 inline MotionRequest move_joints(uint32_t id, const std::vector<double>& q_rad, double speed_scale = 1.0) {

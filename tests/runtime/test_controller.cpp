@@ -13,25 +13,7 @@ namespace {
 
 using namespace helix::runtime::testing;
 
-struct Session {
-  explicit Session(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
-      : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
-    options.max_ticks = ticks;
-    options.observer = &recorder;
-    options.counters_out = &counters;
-  }
-  int run() { return run_daemon(config, clock, io, arm, stop, options); }
-  const TickRecord& at(size_t tick) const { return recorder.records.at(tick); }
-
-  config::DaemonConfig config;
-  ScriptIo io;
-  FaultyArm arm;
-  Recorder recorder;
-  SimulatedClock clock;
-  StopFlag stop;
-  DaemonOptions options;
-  LoopCounters counters;
-};
+using Session = ScriptedRun;
 
 const std::vector<double> kStart = deg({0, 0, 0, -90, 0, 90, 0});
 const std::vector<double> kTargetA = deg({30, -20, 15, -120, 20, 110, 45});

@@ -28,24 +28,7 @@ const std::vector<double> kStart = deg({0, 0, 0, -90, 0, 90, 0});
 const std::vector<double> kTargetA = deg({30, -20, 15, -120, 20, 110, 45});
 const std::vector<double> kTargetB = deg({-60, 40, -30, -60, -45, 60, -90});
 
-struct SignalRun {
-  SignalRun(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
-      : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
-    options.max_ticks = ticks;
-    options.observer = &recorder;
-    options.counters_out = &counters;
-  }
-  int run() { return run_daemon(config, clock, io, arm, stop, options); }
-
-  config::DaemonConfig config;
-  ScriptIo io;
-  FaultyArm arm;
-  Recorder recorder;
-  SimulatedClock clock;
-  StopFlag stop;
-  DaemonOptions options;
-  LoopCounters counters;
-};
+using SignalRun = ScriptedRun;
 
 JointVector<7> to_vector(const std::array<double, kMaxJoints>& a) {
   JointVector<7> v;

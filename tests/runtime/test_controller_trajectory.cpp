@@ -23,27 +23,7 @@ using namespace helix::runtime::testing;
 const std::vector<double> kStart = deg({0, 0, 0, -90, 0, 90, 0});
 const std::vector<double> kTargetA = deg({30, -20, 15, -120, 20, 110, 45});
 
-struct TrajectoryRun {
-  TrajectoryRun(config::DaemonConfig c, std::vector<ScriptEntry> script, size_t ticks)
-      : config(std::move(c)), io(std::move(script)), arm(config), recorder(ticks) {
-    options.max_ticks = ticks;
-    options.observer = &recorder;
-  }
-  int run() { return run_daemon(config, clock, io, arm, stop, options); }
-  JointVector<7> q_cmd(size_t tick) const {
-    JointVector<7> v;
-    for (int i = 0; i < 7; ++i) v(i) = recorder.records.at(tick).q_cmd[static_cast<size_t>(i)];
-    return v;
-  }
-
-  config::DaemonConfig config;
-  ScriptIo io;
-  FaultyArm arm;
-  Recorder recorder;
-  SimulatedClock clock;
-  StopFlag stop;
-  DaemonOptions options;
-};
+using TrajectoryRun = ScriptedRun;
 
 JointVector<7> start_q() {
   JointVector<7> v;

@@ -4,6 +4,7 @@
 #include <expat.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -143,6 +144,50 @@ TEST_F(PlotCommand, CompareRunsTheFourControllers) {
     EXPECT_NE(json.find("\"controller\": \"" + std::string(c) + "\""), std::string::npos) << c;
     EXPECT_TRUE(fs::exists(dir_ / ("backward." + std::string(c) + ".csv"))) << c;
   }
+}
+
+// A helixd log (written here: the arm lagging its command by 20 ticks, then also 0.01 rad off
+// in joint 2, which the path does not move): `plot path` draws it; the distance from the
+// commanded path ignores the lag (the lagging tool is on the path) and finds the offset; `plot
+// traj` reads the same log.
+TEST_F(PlotCommand, PathAndJointsFromAHelixdLog) {
+  const auto write_log = [&](const fs::path& file, double offset) {
+    std::ofstream log(file);
+    log << "tick,time_s,state,request";
+    for (const char* c : {"q", "qcmd"}) {
+      for (int i = 1; i <= 7; ++i) log << "," << c << i;
+    }
+    log << ",wakeup_us,compute_us\n";
+    const double start[7] = {0, 0, 0, -1.5707963, 0, 1.5707963, 0}, delta[7] = {0.4, 0.0, 0.3, 0.3, 0.2, -0.2, 0.5};
+    const auto s_at = [](long k) { return std::clamp((k - 100) / 1000.0, 0.0, 1.0); };
+    for (long k = 0; k < 1500; ++k) {
+      log << k << "," << k * 1e-3 << ",moving,1";
+      for (int i = 0; i < 7; ++i) log << "," << start[i] + s_at(k - 20) * delta[i] + (i == 1 && k > 600 ? offset : 0.0);
+      for (int i = 0; i < 7; ++i) log << "," << start[i] + s_at(k) * delta[i];
+      log << ",1.0,2.0\n";
+    }
+  };
+  write_log(dir_ / "lag.csv", 0.0);
+  ASSERT_EQ(helix("plot path --log " + (dir_ / "lag.csv").string() + " " + out("lag")), 0);
+  expect_images("lag");
+  const std::string lag = read(dir_ / "lag.json");
+  const size_t at = lag.find("\"max_deviation_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(lag.substr(at + 19)), 1e-4) << lag.substr(at, 60);  // lag only: on the path
+  write_log(dir_ / "off.csv", 0.01);
+  ASSERT_EQ(helix("plot path --data-only --log " + (dir_ / "off.csv").string() + " " + out("off")), 0);
+  const std::string off = read(dir_ / "off.json");
+  EXPECT_GT(std::stod(off.substr(off.find("\"max_deviation_m\": ") + 19)), 1e-3);
+  // The commanded motion's velocity, acceleration and jerk from the same log.
+  ASSERT_EQ(helix("plot traj --data-only --model " HELIX_SOURCE_DIR "/config/panda-fci.yaml --csv " +
+                  (dir_ / "lag.csv").string() + " " + out("joints")),
+            0);
+  EXPECT_NE(read(dir_ / "joints.json").find("\"kind\": \"traj\""), std::string::npos);
+  // A bad cell: file and line.
+  std::ofstream(dir_ / "bad.log") << "tick,time_s,state,request,q1,qcmd1\n0,0,idle,0,0,0\n1,0.001,idle,0,x,0\n";
+  std::string err;
+  EXPECT_EQ(helix("plot path --data-only --log " + (dir_ / "bad.log").string() + " " + out("bad"), &err), 2);
+  EXPECT_NE(err.find("bad.log:3"), std::string::npos) << err;
 }
 
 TEST_F(PlotCommand, BadTraceNamesFileAndLine) {

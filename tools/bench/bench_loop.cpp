@@ -96,7 +96,7 @@ class CyclingIo final : public ControllerIo {
   uint64_t sent_tick_ = 0;
   uint64_t done_tick_ = 0;
   bool previous_done_ = true;
-  static constexpr size_t kKinds = static_cast<size_t>(RequestKind::kExecuteTrajectory) + 1;
+  static constexpr size_t kKinds = static_cast<size_t>(RequestKind::kMoveLinear) + 1;
   std::array<uint64_t, kKinds> completed_{}, failed_{}, rejected_{};
   OffLoopWorker worker_;
 };
@@ -116,6 +116,10 @@ std::vector<CyclingIo::Step> request_cycle() {
   pose.ik_method = IkMethod::kDls;
   const double c = std::sqrt(0.5);
   pose.T_target = {c, c, 0, 0.5545, c, -c, 0, 0, 0, 0, -1, 0.5245, 0, 0, 0, 1};
+  MotionRequest linear = pose;  // a straight line 10 cm forward and 5 cm down from there
+  linear.kind = RequestKind::kMoveLinear;
+  linear.T_target[3] += 0.10;
+  linear.T_target[11] -= 0.05;
   MotionRequest point;  // chapter 3 forward reach with its wall, keeping the tool axis
   point.kind = RequestKind::kMovePoint;
   point.p_goal = {0.75, 0.0, 0.3};
@@ -151,6 +155,7 @@ std::vector<CyclingIo::Step> request_cycle() {
   return {
       {joints({20, -10, 10, -100, 10, 100, 20}, 0.5)},
       {pose},
+      {linear},
       {point},
       {joints({-30, 20, -20, -120, -20, 120, -40}, 1.0)},
       {stop, false, 250},

@@ -359,6 +359,61 @@ struct TrajPlotOptions {
   std::string csv;
 };
 
+struct PathPlotOptions {
+  RenderOptions render;
+  std::string log;
+};
+
+// The tool path of a helixd log (FK of the measured and of the commanded q at every tick) and
+// the measured tool's distance from the commanded path: from the nearest of the commanded
+// path's segments within half a second of the tick (the arm lags its command, so the same
+// tick's commanded point would count the lag as a deviation).
+template <int N>
+void plot_path(const PathPlotOptions& o, const RobotDescription& robot, const std::vector<LogRow>& rows, int joints,
+               const ArmModel<N>& model) {
+  if (joints != N) {
+    throw InputError(o.log, 1, "q", "the log has " + std::to_string(joints) + " joints, the model " + std::to_string(N));
+  }
+  std::vector<Vec3> cmd(rows.size()), meas(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    cmd[k] = fk(model, JointVector<N>(Eigen::Map<const JointVector<N>>(rows[k].qcmd.data()))).template topRightCorner<3, 1>();
+    meas[k] = fk(model, JointVector<N>(Eigen::Map<const JointVector<N>>(rows[k].q.data()))).template topRightCorner<3, 1>();
+  }
+  const double dt = rows[1].t - rows[0].t;
+  const size_t window = static_cast<size_t>(std::max(1.0, 0.5 / std::max(dt, 1e-6)));
+  std::vector<double> deviation(rows.size());
+  double worst = 0.0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    double best = (meas[k] - cmd[k]).norm();
+    const size_t lo = k > window ? k - window : 0, hi = std::min(rows.size() - 1, k + window);
+    for (size_t j = lo; j < hi; ++j) {
+      const Vec3 d = cmd[j + 1] - cmd[j];
+      const double L2 = d.squaredNorm();
+      const double u = L2 > 0.0 ? std::clamp((meas[k] - cmd[j]).dot(d) / L2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (meas[k] - (cmd[j] + u * d)).norm());
+    }
+    deviation[k] = best;
+    worst = std::max(worst, best);
+  }
+  // At most about 4000 points drawn (every tick is in the distances' maximum).
+  const size_t stride = std::max<size_t>(1, rows.size() / 4000);
+  std::string t = "[", c = "[", m = "[", dev = "[";
+  for (size_t k = 0, n = 0; k < rows.size(); k += stride, ++n) {
+    const char* sep = n > 0 ? ", " : "";
+    t += sep + num(rows[k].t);
+    c += std::string(sep) + "[" + num(cmd[k].x()) + ", " + num(cmd[k].y()) + ", " + num(cmd[k].z()) + "]";
+    m += std::string(sep) + "[" + num(meas[k].x()) + ", " + num(meas[k].y()) + ", " + num(meas[k].z()) + "]";
+    dev += sep + num(deviation[k]);
+  }
+  const std::string title = !o.render.title.empty()
+                                ? o.render.title
+                                : robot.name + ": " + std::filesystem::path(o.log).filename().string();
+  const std::string json = "{\"kind\": \"path\", \"title\": " + str(title) + ", \"t\": " + t + "], \"commanded\": " +
+                           c + "], \"measured\": " + m + "], \"deviation_m\": " + dev +
+                           "], \"max_deviation_m\": " + num(worst) + "}\n";
+  render(o.render, "path", json);
+}
+
 // Each joint's velocity, acceleration and jerk as the arm computes them from the commanded
 // positions (backward differences over the CSV's rows, the start's motion continued before the
 // first), divided by the planning limits (the model's less its margins).
@@ -432,5 +487,7 @@ void plot_traj(const TrajPlotOptions& o, const RobotDescription& robot, const st
   PREFIX void helix::cli::plot::plot_reach<N>(const helix::cli::plot::ReachOptions&, const helix::RobotDescription&, \
                                               const helix::cli::Trace&, const helix::ArmModel<N>&);        \
   PREFIX void helix::cli::plot::plot_traj<N>(const helix::cli::plot::TrajPlotOptions&, const helix::RobotDescription&, \
-                                             const std::vector<helix::cli::TrajRow>&, int, const helix::ArmModel<N>&);
+                                             const std::vector<helix::cli::TrajRow>&, int, const helix::ArmModel<N>&); \
+  PREFIX void helix::cli::plot::plot_path<N>(const helix::cli::plot::PathPlotOptions&, const helix::RobotDescription&, \
+                                             const std::vector<helix::cli::LogRow>&, int, const helix::ArmModel<N>&);
 HELIX_FOR_EACH_JOINT_COUNT(HELIX_PLOT_ARM, extern template)

@@ -1,4 +1,4 @@
-// `helix plot robot|ellipsoid|reach|compare|traj`: pictures of the kinematics, of the chapter 3
+// `helix plot robot|ellipsoid|reach|compare|traj|path`: pictures of the kinematics, of the chapter 3
 // controllers and of jerk-limited motions against the limits. Every number is computed here, by the C++ core, and written to a small JSON file;
 // tools/plot/helix_plot.py (matplotlib) only draws it, into PREFIX.png and PREFIX.svg.
 #include <fcntl.h>
@@ -137,6 +137,13 @@ void run_compare(const CompareOptions& o) {
   render(o.render, "compare", json);
 }
 
+void run_path_plot(const PathPlotOptions& o) {
+  const RobotDescription robot = load_model(o.render.model);
+  int joints = 0;
+  const std::vector<LogRow> rows = read_helixd_log(o.log, joints);
+  with_arm_model(robot, o.render.model.tool, [&](const auto& model) { plot_path(o, robot, rows, joints, model); });
+}
+
 void run_traj_plot(const TrajPlotOptions& o) {
   const RobotDescription robot = load_model(o.render.model);
   int joints = 0;
@@ -195,6 +202,13 @@ void register_plot_command(CLI::App& app) {
   add_render_options(*traj, tp->render);
   traj->add_option("--csv", tp->csv, "CSV written by helix traj --csv")->required();
   traj->callback([tp] { run_traj_plot(*tp); });
+
+  auto pp = std::make_shared<PathPlotOptions>();
+  CLI::App* path = plot->add_subcommand(
+      "path", "a helixd --log run: the tool path measured against commanded in 3D, and its distance from it over time");
+  add_render_options(*path, pp->render);
+  path->add_option("--log", pp->log, "CSV written by helixd --log")->required();
+  path->callback([pp] { run_path_plot(*pp); });
 }
 
 }  // namespace helix::cli

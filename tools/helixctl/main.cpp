@@ -124,7 +124,8 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
       for (size_t i = 0; i < o.q.size(); ++i) r.q_target[i] = o.q[i] * (o.degrees ? kDegToRad : 1.0);
       break;
     }
-    case RequestKind::kMovePose: {
+    case RequestKind::kMovePose:
+    case RequestKind::kMoveLinear: {
       if (!helix::dds::parse_ik_method(o.method.c_str(), r.ik_method)) {
         throw helix::InputError("", 0, "--method", "unknown IK method '" + o.method + "'");
       }
@@ -356,15 +357,24 @@ int main(int argc, char** argv) {
   move_joints->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
+  // The goal pose of move-pose and move-linear: 16 numbers, or --xyz [--rpy] [--deg].
+  const auto add_pose_options = [&o](CLI::App* command) {
+    command->add_option("T", o.T, "16 numbers, row-major 4x4")->check(kFiniteNumber);
+    command->add_option("--xyz", o.xyz, "position, m")->expected(3)->check(kFiniteNumber);
+    command->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes)")->expected(3)->check(kFiniteNumber);
+    command->add_flag("--deg", o.degrees, "--rpy in degrees");
+  };
   auto* move_pose = app.add_subcommand("move-pose", "move the tool to pose T (IK in the loop)");
-  move_pose->add_option("T", o.T, "16 numbers, row-major 4x4")->check(kFiniteNumber);
-  move_pose->add_option("--xyz", o.xyz, "position, m")->expected(3)->check(kFiniteNumber);
-  move_pose->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes)")->expected(3)->check(kFiniteNumber);
-  move_pose->add_flag("--deg", o.degrees, "--rpy in degrees");
+  add_pose_options(move_pose);
   move_pose->add_option("--method", o.method, "IK method")
       ->check(CLI::IsMember({"newton", "transpose", "redundancy", "dls", "best"}))
       ->capture_default_str();
   move_pose->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
+      ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
+
+  auto* move_linear = app.add_subcommand("move-linear", "move the tool on a straight line to pose T");
+  add_pose_options(move_linear);
+  move_linear->add_option("--speed", o.speed, "fraction of the Cartesian limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
   auto* move_point = app.add_subcommand("move-point", "move the tool tip to a point (m)");
@@ -408,6 +418,7 @@ int main(int argc, char** argv) {
     if (app.get_option("--domain")->count() == 0) helix::dds::apply_ros_domain_id(o.dds);
     if (*move_joints) return send(RequestKind::kMoveJoints);
     if (*move_pose) return send(RequestKind::kMovePose);
+    if (*move_linear) return send(RequestKind::kMoveLinear);
     if (*move_point) return send(RequestKind::kMovePoint);
     if (*run_trajectory) return send(RequestKind::kExecuteTrajectory);
     if (*stop) return send(RequestKind::kStop);

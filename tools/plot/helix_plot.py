@@ -2,7 +2,7 @@
 """Draws the data files that `helix plot` writes. It computes nothing about the robot: every
 point, axis, length and distance comes from the C++ core through the JSON file.
 
-Usage: helix_plot.py robot|ellipsoid|reach|compare|traj DATA.json OUT_PREFIX  (writes .png and .svg)
+Usage: helix_plot.py robot|ellipsoid|reach|compare|traj|path DATA.json OUT_PREFIX  (writes .png and .svg)
 
 Run it with Debian's /usr/bin/python3 (python3-matplotlib); a pyenv python3 on PATH usually
 lacks matplotlib.
@@ -369,6 +369,28 @@ def plot_traj(d, prefix):
     save(fig, prefix)
 
 
+def plot_path(d, prefix):
+    """The tool path of a helixd log in 3D, measured against commanded, and the measured tool's
+    distance from the commanded path over time."""
+    fig = plt.figure(figsize=(11, 9))
+    ax = fig.add_subplot(2, 1, 1, projection="3d")
+    cmd = _arr(d["commanded"]).T
+    meas = _arr(d["measured"]).T
+    ax.plot(cmd[0], cmd[1], cmd[2], color="black", linestyle="--", linewidth=1.2, label="commanded tool path")
+    ax.plot(meas[0], meas[1], meas[2], color="tab:blue", linewidth=1.6, label="measured tool path")
+    set_equal_3d(ax, [tuple(p) for p in d["commanded"]] + [tuple(p) for p in d["measured"]])
+    label_axes(ax, "base")
+    ax.legend(loc="upper left", fontsize=8)
+    dev = fig.add_subplot(2, 1, 2)
+    dev.plot(d["t"], [1e3 * x for x in d["deviation_m"]], color="tab:red", linewidth=1.2)
+    dev.set_xlabel("t (s)")
+    dev.set_ylabel("distance from the commanded path (mm)")
+    dev.grid(True, alpha=0.3)
+    fig.suptitle(d["title"] + f"\nlargest distance {fmt(1e3 * d['max_deviation_m'])} mm", fontsize=11)
+    fig.tight_layout()
+    save(fig, prefix)
+
+
 def main():
     if len(sys.argv) != 4:
         sys.exit(__doc__)
@@ -376,7 +398,7 @@ def main():
     with open(data) as f:
         d = json.load(f)
     {"robot": plot_robot, "ellipsoid": plot_ellipsoid, "reach": plot_reach, "compare": plot_compare,
-     "traj": plot_traj}[kind](d, prefix)
+     "traj": plot_traj, "path": plot_path}[kind](d, prefix)
 
 
 if __name__ == "__main__":
