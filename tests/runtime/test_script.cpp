@@ -9,6 +9,7 @@
 
 #include "allocation_counter.hpp"
 #include "controller/controller.hpp"
+#include "helix/kinematics/forward_kinematics.hpp"
 #include "runtime_test_support.hpp"
 #include "script/async_csv_log.hpp"
 #include "script/csv_log.hpp"
@@ -299,6 +300,22 @@ uint64_t run_every_kind(AsyncCsvLog* log) {
     script.push_back(e);
     t += variant == 0 ? 5000 : 1000;
   }
+  // move_linear: 5 cm along x from the start pose (where the trajectories end), then back.
+  std::vector<uint32_t> lines;
+  {
+    const ArmModel<7> model = make_arm_model<7>(config.robot, config.tool);
+    Mat4 T = fk(model, JointVector<7>(Eigen::Map<const JointVector<7>>(deg({0, 0, 0, -90, 0, 90, 0}).data())));
+    for (int leg = 0; leg < 2; ++leg) {
+      MotionRequest line = simple(++id, RequestKind::kMoveLinear);
+      T(0, 3) += leg == 0 ? 0.05 : -0.05;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) line.T_target[static_cast<size_t>(4 * r + c)] = T(r, c);
+      }
+      script.push_back({t, line});
+      lines.push_back(id);
+      t += 2500;
+    }
+  }
   script.push_back({t, move_joints(++id, deg({10, 10, 10, -100, 10, 100, 10}))});
   script.push_back({t + 50, move_joints(++id, deg({0, 0, 0, -90, 0, 90, 0}))});
   script.push_back({t + 100, simple(++id, RequestKind::kHold)});
@@ -321,6 +338,10 @@ uint64_t run_every_kind(AsyncCsvLog* log) {
   options.observer = &counter;
   run_daemon(config, clock, io, arm, stop, options);
   EXPECT_EQ(counter.allocations, 0);
+  for (uint32_t line : lines) {  // planned in the tick here (ScriptIo), so counted too
+    const RecordedReply* reply = io.final_reply(line);
+    EXPECT_TRUE(reply != nullptr && reply->reply.kind == ReplyKind::kCompleted) << line << ": " << last_reason(io, line);
+  }
   // It did run every kind: every request got its final reply, and recover found a fault.
   for (const ScriptEntry& e : script) EXPECT_NE(io.final_reply(e.request.id), nullptr) << e.request.id;
   EXPECT_EQ(io.final_reply(id)->reply.kind, ReplyKind::kCompleted);
