@@ -44,3 +44,4 @@ ros2:                              # what ROS 2 tools see (README "ROS 2")
   joint_prefix: ""                 # put in front of the model's ros: names (e.g. left_)
   controller_name: joint_trajectory_controller
   joint_states_rate_hz: 250        # rt/joint_states (ROS /joint_states), at most rate_hz
+  controller_state_rate_hz: 50     # rt/<controller_name>/controller_state, at most rate_hz

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <numbers>
+#include <utility>
 
 #include "config/robot_model_loader.hpp"
 #include "config/urdf_model_loader.hpp"
@@ -197,7 +198,7 @@ bool is_ros_name_part(const std::string& s) {
 }
 
 void read_ros2(const YamlField& r, DaemonConfig& c) {
-  r.expect_only_keys({"enabled", "joint_prefix", "controller_name", "joint_states_rate_hz"});
+  r.expect_only_keys({"enabled", "joint_prefix", "controller_name", "joint_states_rate_hz", "controller_state_rate_hz"});
   if (r.has("enabled")) c.ros2.enabled = r["enabled"].as_bool();
   if (r.has("joint_prefix")) {
     const YamlField f = r["joint_prefix"];
@@ -215,10 +216,12 @@ void read_ros2(const YamlField& r, DaemonConfig& c) {
       f.fail("must be a ROS name (letters, digits and '_', not starting with a digit), got '" + n + "'");
     }
   }
-  if (r.has("joint_states_rate_hz")) {
-    const YamlField f = r["joint_states_rate_hz"];
-    c.ros2.joint_states_rate_hz = f.as_positive_double();
-    if (c.ros2.joint_states_rate_hz > c.rate_hz) f.fail("cannot exceed rate_hz (" + f.node().Scalar() + " Hz asked)");
+  for (const auto& [key, rate] : {std::pair{"joint_states_rate_hz", &c.ros2.joint_states_rate_hz},
+                                  {"controller_state_rate_hz", &c.ros2.controller_state_rate_hz}}) {
+    if (!r.has(key)) continue;
+    const YamlField f = r[key];
+    *rate = f.as_positive_double();
+    if (*rate > c.rate_hz) f.fail("cannot exceed rate_hz (" + f.node().Scalar() + " Hz asked)");
   }
 }
 

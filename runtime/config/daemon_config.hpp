@@ -32,6 +32,9 @@ struct DaemonRos2Settings {
   // Names the controller's topics, /<controller_name>/...: ros2_control's default.
   std::string controller_name = "joint_trajectory_controller";
   double joint_states_rate_hz = 250.0;  // rt/joint_states; at most rate_hz
+  // rt/<controller_name>/controller_state; at most rate_hz. JointTrajectoryController's
+  // state_publish_rate default.
+  double controller_state_rate_hz = 50.0;
 };
 
 struct DaemonConfig {

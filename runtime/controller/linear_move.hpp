@@ -11,7 +11,10 @@
 // differences within the joints' velocity, acceleration and jerk limits (Franka's checks).
 // Where only the joint limits fail, the path parameter is slowed down (the speed scale times
 // 0.8, up to ten times; the path itself never changes); a position limit, a singularity or an
-// IK that does not converge refuse the line with the path fraction and the reason.
+// IK that does not converge refuse the line with the path fraction and the reason. Near a
+// singularity the joints' speed grows without bound, so there the joint checks fail first at
+// every factor: when the slowest still fails, the line's geometry is followed to the end
+// without them, and a singularity or limit it meets is the reason given.
 //
 // As for trajectories, the command first brakes to rest (at once when at rest) and the line
 // starts from that rest. While the arm follows the planned ticks, the measured tool pose is
@@ -111,10 +114,18 @@ class LinearPlanning final : public OffLoopJob {
     result_ = {};
     double factor = 1.0;
     for (int attempt = 0; attempt < 10; ++attempt, factor *= 0.8) {
-      const LinearPlanResult r = follow(factor);
+      const LinearPlanResult r = follow(factor, true);
       result_ = r;
       result_.speed_factor = factor;
       if (r.status != LinearPlanStatus::kJointsTooSlow) return;
+    }
+    // Still too fast for the joints at the slowest factor: a joint speed that grows without
+    // bound as the line goes on is the sign of a singularity (or a limit) ahead. The line's
+    // geometry alone, followed to the end, names that cause where there is one.
+    const LinearPlanResult geometry = follow(factor / 0.8, false);
+    if (geometry.status != LinearPlanStatus::kOk) {
+      result_ = geometry;
+      result_.speed_factor = factor / 0.8;
     }
   }
 
@@ -128,7 +139,9 @@ class LinearPlanning final : public OffLoopJob {
     return r;
   }
 
-  LinearPlanResult follow(double factor) {
+  // joint_speed: whether Franka's joint checks apply (false: only the range, the IK and the
+  // singular values).
+  LinearPlanResult follow(double factor, bool joint_speed) {
     const Mat4 T0 = fk(*model_, q_start_);
     if (path_.plan(T0, T_goal_, cartesian_, speed_scale_ * factor) != LinearPathStatus::kOk) {
       return fail(LinearPlanStatus::kPathRefused, 0.0);
@@ -182,7 +195,7 @@ class LinearPlanning final : public OffLoopJob {
       const JointVector<N> v = (q - q1) / dt_;
       const JointVector<N> a = (q - 2.0 * q1 + q2) / (dt_ * dt_);
       const JointVector<N> j = (q - 3.0 * q1 + 3.0 * q2 - q3) / (dt_ * dt_ * dt_);
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < N && joint_speed; ++i) {
         const double share = std::max({std::abs(v(i)) / joint_limits_.v_max(i), std::abs(a(i)) / joint_limits_.a_max(i),
                                        std::abs(j(i)) / joint_limits_.j_max(i)});
         if (share > 1.0) return fail(LinearPlanStatus::kJointsTooSlow, s, i, share);
@@ -193,7 +206,7 @@ class LinearPlanning final : public OffLoopJob {
       q_[m - 1] = q;
     }
     // The end at rest: three more ticks holding the last q keep the differences inside too.
-    for (int hold = 0; hold < 3; ++hold) {
+    for (int hold = 0; hold < 3 && joint_speed; ++hold) {
       const JointVector<N> a = (q - 2.0 * q1 + q2) / (dt_ * dt_);
       const JointVector<N> j = (q - 3.0 * q1 + 3.0 * q2 - q3) / (dt_ * dt_ * dt_);
       for (int i = 0; i < N; ++i) {

@@ -67,6 +67,16 @@ bool validate_trajectory(const TrajectoryPayload* t, const JointVector<N>& q_min
     set_reason(reason, "waypoint accelerations given without velocities");
     return false;
   }
+  if (!(t->blend_tolerance_rad >= 0.0 && t->blend_tolerance_rad <= kMaxBlendTolerance_rad)) {
+    set_reason(reason, "blend tolerance %g rad is outside [0, %g] rad", t->blend_tolerance_rad,
+               kMaxBlendTolerance_rad);
+    return false;
+  }
+  if (t->blend_tolerance_rad > 0.0 && (t->has_times || t->has_velocities)) {
+    set_reason(reason, "a blend tolerance applies to untimed waypoints of positions only (these have %s)",
+               t->has_times ? "times" : "velocities");
+    return false;
+  }
   double t_prev = 0.0;
   for (int k = 0; k < t->point_count; ++k) {
     const size_t u = static_cast<size_t>(k);

@@ -12,10 +12,16 @@
 // jerk limits, a first waypoint not reachable in its time, an end not at rest) fails the
 // request with the waypoint and the joint before the arm has followed any of it.
 //
+// An untimed trajectory with a blend tolerance passes its interior waypoints within it instead
+// of exactly (trajectory_blend.hpp); the completion reply says how many and how close.
+//
 // Two trajectory buffers (TrajectoryPlanning): the worker fills one while the loop may still
-// sample the other; a plan that succeeded becomes the executing one when its move begins.
+// sample the other; a plan that succeeded becomes the executing one when its move begins. The
+// loop hands over the waypoints; the worker builds the trajectory from them.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 
@@ -26,6 +32,7 @@
 #include "controller/request_validation.hpp"
 #include "controller/trajectory_payload.hpp"
 #include "helix/planners/joint_trajectory.hpp"
+#include "helix/planners/trajectory_blend.hpp"
 #include "loop/off_loop_job.hpp"
 
 namespace helix::runtime {
@@ -41,9 +48,9 @@ class TrajectoryPlanning final : public OffLoopJob {
   // a waypoint).
   void set_problem(const TrajectoryPayload& points, const OtgState<N>& start, const OtgLimits<N>& limits,
                    const JointVector<N>& q_min, const JointVector<N>& q_max, double dt) {
-    Trajectory& tr = planning();
-    tr.clear();
-    for (int k = 0; k < points.point_count; ++k) {
+    point_count_ = std::min<int>(points.point_count, kMaxTrajectoryPoints);
+    blend_tolerance_ = points.blend_tolerance_rad;
+    for (int k = 0; k < point_count_; ++k) {
       const size_t u = static_cast<size_t>(k);
       JointWaypoint<N> w;
       for (int i = 0; i < N; ++i) w.q(i) = points.q[u][static_cast<size_t>(i)];
@@ -56,7 +63,7 @@ class TrajectoryPlanning final : public OffLoopJob {
         for (int i = 0; i < N; ++i) (*w.ddq)(i) = points.ddq[u][static_cast<size_t>(i)];
       }
       if (points.has_times) w.time_from_start_s = points.time_from_start_s[u];
-      (void)tr.push_back(w);  // point_count <= the capacity: validated with the request
+      waypoints_[u] = w;
     }
     start_ = start;
     limits_ = limits;
@@ -67,6 +74,7 @@ class TrajectoryPlanning final : public OffLoopJob {
 
   // Valid once !busy() after a hand-over.
   const TrajectoryResult& result() const { return result_; }
+  const BlendReport& blend_report() const { return blend_report_; }
   const Trajectory& planned() const { return buffers_[1 - executing_]; }
   // The planned trajectory becomes the executing one (the loop, after a successful plan).
   void promote() { executing_ = 1 - executing_; }
@@ -74,7 +82,8 @@ class TrajectoryPlanning final : public OffLoopJob {
 
  protected:
   void run() override {
-    result_ = planning().plan(start_, limits_, q_min_, q_max_);
+    result_ = plan_blended(waypoints_.data(), point_count_, blend_tolerance_, start_, limits_, q_min_, q_max_, dt_,
+                           planning(), blend_report_);
     // Checked against the limits the plan was made with less the generators' rounding reserve
     // (the enforcer's, below the model's): a profile at exactly a limit has backward
     // differences a few 1e-10 of it beyond (controller_impl.hpp, kRoundingReserve).
@@ -83,6 +92,13 @@ class TrajectoryPlanning final : public OffLoopJob {
     check.a_max *= 1.0 + kCheckAllowance;
     check.j_max *= 1.0 + kCheckAllowance;
     if (result_.ok()) result_ = planning().check(check, q_min_, q_max_, dt_);
+    // A blended trajectory that fails its check is judged as the exact one instead (a refusal
+    // then names the request's own waypoint).
+    if (!result_.ok() && blend_report_.blended > 0) {
+      result_ = plan_blended(waypoints_.data(), point_count_, 0.0, start_, limits_, q_min_, q_max_, dt_, planning(),
+                             blend_report_);
+      if (result_.ok()) result_ = planning().check(check, q_min_, q_max_, dt_);
+    }
   }
 
  private:
@@ -90,6 +106,10 @@ class TrajectoryPlanning final : public OffLoopJob {
 
   Trajectory buffers_[2];
   int executing_ = 0;
+  std::array<JointWaypoint<N>, kMaxTrajectoryPoints> waypoints_{};  // the request's, all of them
+  int point_count_ = 0;
+  double blend_tolerance_ = 0.0;
+  BlendReport blend_report_{};
   OtgState<N> start_{};
   OtgLimits<N> limits_{};
   JointVector<N> q_min_ = JointVector<N>::Zero();
@@ -159,8 +179,14 @@ class TrajectoryMove {
     const double time_s = static_cast<double>(ticks_ - start_tick_) * t.dt;
     if (time_s >= tr.duration()) {
       q_next = tr.at(tr.duration()).q;
-      set_reason(why, "%d waypoints in %.4f s (%s)", tr.size(), tr.duration(),
-                 tr.timed() ? "as timed" : "timed by helix, jerk-limited");
+      const BlendReport& blend = planning_.blend_report();
+      if (blend.blended > 0) {
+        set_reason(why, "%d waypoints in %.4f s (timed by helix, jerk-limited; %d blended, within %.3g rad of each)",
+                   points_.point_count, tr.duration(), blend.blended, blend.max_distance);
+      } else {
+        set_reason(why, "%d waypoints in %.4f s (%s)", tr.size(), tr.duration(),
+                   tr.timed() ? "as timed" : "timed by helix, jerk-limited");
+      }
       return MotionStatus::kArrived;
     }
     q_next = tr.at(time_s).q;

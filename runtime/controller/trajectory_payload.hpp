@@ -11,6 +11,8 @@
 namespace helix::runtime {
 
 inline constexpr int kMaxTrajectoryPoints = 256;  // JointTrajectory's capacity
+// A larger tolerance would let a trajectory skip whole parts of the path it was given.
+inline constexpr double kMaxBlendTolerance_rad = 0.5;
 
 struct TrajectoryPayload {
   using Row = std::array<double, kMaxJoints>;
@@ -19,6 +21,9 @@ struct TrajectoryPayload {
   bool has_times = false;          // time_from_start on every point (timed) or on none
   bool has_velocities = false;
   bool has_accelerations = false;  // only with velocities
+  // Untimed, positions only: interior waypoints passed within this (rad, each joint) instead of
+  // exactly (planners' trajectory_blend.hpp); 0: exactly.
+  double blend_tolerance_rad = 0.0;
   std::array<double, kMaxTrajectoryPoints> time_from_start_s{};
   std::array<Row, kMaxTrajectoryPoints> q{};    // rad
   std::array<Row, kMaxTrajectoryPoints> dq{};   // rad/s
@@ -32,6 +37,7 @@ inline void copy_points(const TrajectoryPayload& from, TrajectoryPayload& to) {
   to.has_times = from.has_times;
   to.has_velocities = from.has_velocities;
   to.has_accelerations = from.has_accelerations;
+  to.blend_tolerance_rad = from.blend_tolerance_rad;
   const size_t n = from.point_count <= kMaxTrajectoryPoints ? from.point_count : kMaxTrajectoryPoints;
   for (size_t k = 0; k < n; ++k) {
     to.time_from_start_s[k] = from.time_from_start_s[k];

@@ -44,7 +44,9 @@ target_link_libraries(helix_dds_types PUBLIC fastcdr fastrtps)
 set(helix_ros2_types
   builtin_interfaces/msg/Time builtin_interfaces/msg/Duration std_msgs/msg/Header
   sensor_msgs/msg/JointState trajectory_msgs/msg/JointTrajectoryPoint
-  trajectory_msgs/msg/JointTrajectory)
+  trajectory_msgs/msg/JointTrajectory geometry_msgs/msg/Vector3 geometry_msgs/msg/Quaternion
+  geometry_msgs/msg/Transform geometry_msgs/msg/Twist trajectory_msgs/msg/MultiDOFJointTrajectoryPoint
+  control_msgs/msg/JointTrajectoryControllerState)
 set(helix_ros2_idl_dir ${PROJECT_SOURCE_DIR}/idl/ros2)
 set(helix_ros2_root ${CMAKE_CURRENT_BINARY_DIR}/generated/ros2)
 set(helix_ros2_flat ${CMAKE_CURRENT_BINARY_DIR}/generated/ros2_flat)
@@ -95,6 +97,7 @@ add_library(helix_dds STATIC
   daemon_presence.cpp
   ros2_joint_states.cpp
   ros2_joint_trajectory.cpp
+  ros2_controller_state.cpp
   dds_controller_io.cpp
   dds_arm_backend.cpp
   dds_client.cpp)

@@ -245,6 +245,7 @@ uint64_t monotonic_now_ns() {
 void to_idl(const MotionRequest& in, msg::TrajectoryRequest& out) {
   out.id(in.id);
   out.speed_scale(in.speed_scale);
+  out.blend_tolerance(in.trajectory != nullptr ? in.trajectory->blend_tolerance_rad : 0.0);
   out.points().clear();
   if (in.trajectory == nullptr) {
     out.joint_count(0);
@@ -293,6 +294,7 @@ bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& poin
   points.has_times = in.has_times();
   points.has_velocities = in.has_velocities();
   points.has_accelerations = in.has_accelerations();
+  points.blend_tolerance_rad = in.blend_tolerance();  // judged with the waypoints (NaN too)
   for (size_t k = 0; k < in.points().size(); ++k) {
     const msg::TrajectoryPoint& p = in.points()[k];
     points.q[k] = p.positions();

@@ -80,6 +80,7 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings
       &status_writers_, fdds::StatusMask::subscription_matched());
   if (ros2 != nullptr) {
     ros2_joint_states_ = std::make_unique<Ros2JointStates>(participant_, *ros2);
+    ros2_controller_state_ = std::make_unique<Ros2ControllerState>(participant_, *ros2);
     ros2_joint_trajectory_ = std::make_unique<Ros2JointTrajectory>(participant_, *ros2, &request_listener_);
   }
   thread_ = std::make_unique<PumpThread>([this] { pump(); }, kPumpPeriod);
@@ -102,6 +103,7 @@ DdsControllerIo::~DdsControllerIo() {
   publisher.delete_datawriter(status_writer_);
   publisher.delete_datawriter(reply_writer_);
   ros2_joint_states_.reset();
+  ros2_controller_state_.reset();
   ros2_joint_trajectory_.reset();
 }
 
@@ -166,11 +168,13 @@ void DdsControllerIo::forward_loop_samples() {
     to_idl(state.sample, state.stamp_monotonic_ns, state_msg_);
     state_writer_->write(&state_msg_);
     if (ros2_joint_states_) ros2_joint_states_->offer(state.sample, state.stamp_monotonic_ns);
+    if (ros2_controller_state_) ros2_controller_state_->offer_state(state.sample, state.stamp_monotonic_ns);
   }
   Stamped<runtime::JointCommandSample> command;
   while (command_queue_.pop(command)) {
     to_idl(command.sample, command.stamp_monotonic_ns, command_msg_);
     command_writer_->write(&command_msg_);
+    if (ros2_controller_state_) ros2_controller_state_->offer_command(command.sample);
   }
   runtime::ControllerStatus status;
   while (status_queue_.pop(status)) {

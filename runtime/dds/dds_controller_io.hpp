@@ -17,7 +17,8 @@
 // controller_status, motion_reply (written here); motion_request, trajectory_request (read
 // here: a trajectory's waypoints go to one of kTrajectorySlots payloads, the request to the
 // loop points to it, and the slot is free again once the loop polls its next request). With ROS 2
-// settings also rt/joint_states (Ros2JointStates, written from the same DDS thread) and
+// settings also rt/joint_states (Ros2JointStates, written from the same DDS thread),
+// rt/<controller>/controller_state (Ros2ControllerState, from the same thread) and
 // rt/<controller>/joint_trajectory (Ros2JointTrajectory: read into the trajectory slots as
 // requests with ids from kRos2FirstRequestId up, whose refusals it counts).
 //
@@ -38,6 +39,7 @@
 #include "dds/dds_participant.hpp"
 #include "dds/matched_readers.hpp"
 #include "dds/pump_thread.hpp"
+#include "dds/ros2_controller_state.hpp"
 #include "dds/ros2_joint_states.hpp"
 #include "dds/ros2_joint_trajectory.hpp"
 
@@ -92,6 +94,11 @@ class DdsControllerIo final : public runtime::ControllerIo {
   bool ros2_joint_states_writing() const { return ros2_joint_states_ && ros2_joint_states_->writing(); }
   // rt/joint_states samples written (0 without ROS 2 settings).
   uint64_t ros2_joint_states_written() const { return ros2_joint_states_ ? ros2_joint_states_->written() : 0; }
+  // The same for rt/<controller>/controller_state.
+  bool ros2_controller_state_writing() const { return ros2_controller_state_ && ros2_controller_state_->writing(); }
+  uint64_t ros2_controller_state_written() const {
+    return ros2_controller_state_ ? ros2_controller_state_->written() : 0;
+  }
 
  private:
   template <typename T, size_t N>
@@ -154,6 +161,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   size_t parked_count_ = 0;
 
   std::unique_ptr<Ros2JointStates> ros2_joint_states_;  // DDS thread; null: ROS 2 off
+  std::unique_ptr<Ros2ControllerState> ros2_controller_state_;  // DDS thread; null: ROS 2 off
   std::unique_ptr<Ros2JointTrajectory> ros2_joint_trajectory_;  // DDS thread; null: ROS 2 off
   uint32_t ros2_requests_ = 0;  // ROS 2 trajectories passed to the loop so far
   fdds::DataWriter* state_writer_ = nullptr;

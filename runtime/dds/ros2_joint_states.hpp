@@ -5,8 +5,7 @@
 // and velocity are the measured q and dq, effort is empty; header.stamp is CLOCK_REALTIME at
 // the moment the loop handed the sample over, frame_id the model's base link (prefixed too).
 // Runs on the DDS thread only: DdsControllerIo offers it every joint state it forwards and it
-// publishes those due at joint_states_rate_hz (decimated on the controller's tick time, so a
-// 1 kHz loop at 250 Hz gives every 4th tick). The loop never sees it.
+// publishes those due at joint_states_rate_hz (ros2_publish_clock.hpp). The loop never sees it.
 #pragma once
 
 #include <atomic>
@@ -17,6 +16,7 @@
 #include "config/daemon_config.hpp"
 #include "controller/motion_types.hpp"
 #include "dds/dds_participant.hpp"
+#include "dds/ros2_publish_clock.hpp"
 #include "sensor_msgs/msg/JointState.h"
 
 namespace helix::dds {
@@ -27,6 +27,7 @@ struct Ros2Settings {
   std::vector<std::string> joint_names;  // joint order, prefix included
   std::string frame_id;
   double joint_states_rate_hz = 250.0;
+  double controller_state_rate_hz = 50.0;  // /<controller>/controller_state
   std::string controller_name = "joint_trajectory_controller";  // /<controller>/joint_trajectory
 };
 
@@ -54,8 +55,7 @@ class Ros2JointStates {
  private:
   DdsParticipant& participant_;
   fdds::DataWriter* writer_ = nullptr;
-  double period_s_;
-  double next_due_s_ = -1.0;  // controller time; < 0: the first sample is due
+  Ros2RateDecimator decimator_;
   sensor_msgs::msg::JointState message_;  // names and sizes set once: no allocation per sample
   std::atomic<uint64_t> written_{0};
   std::atomic<uint64_t> mismatched_{0};

@@ -79,7 +79,7 @@ std::string directory_of(const std::string& file) {
 
 ScriptEntry read_entry(const YamlField& e, size_t index) {
   e.expect_only_keys({"tick", "id", "kind", "q_target", "q_target_deg", "speed_scale", "T_target", "ik_method",
-                      "p_goal", "keep_axis", "walls", "file", "points"});
+                      "p_goal", "keep_axis", "walls", "file", "points", "blend_tolerance"});
   ScriptEntry entry;
   const YamlField tick = e["tick"];
   const int t = tick.as_int();
@@ -144,17 +144,23 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     r.wall_count = static_cast<uint8_t>(walls.size());
   }
   if (e.has("file") && e.has("points")) e["points"].fail("give either file or points");
+  std::shared_ptr<TrajectoryPayload> payload;
   if (e.has("file")) {
     std::string path = e["file"].as_string();
     if (!path.empty() && path[0] != '/') path = directory_of(e.file()) + path;
-    auto payload = std::make_shared<TrajectoryPayload>();
+    payload = std::make_shared<TrajectoryPayload>();
     config::to_payload(config::read_trajectory_csv(path), *payload);
-    entry.trajectory = std::move(payload);
   } else if (e.has("points")) {
-    entry.trajectory = read_points(e["points"]);
+    payload = read_points(e["points"]);
   } else if (r.kind == RequestKind::kExecuteTrajectory) {
     throw InputError(e.file(), e.line(), e.path() + ".points", "execute_trajectory needs points or file");
   }
+  if (e.has("blend_tolerance")) {
+    const YamlField f = e["blend_tolerance"];
+    if (!payload) f.fail("applies to execute_trajectory's points or file");
+    payload->blend_tolerance_rad = f.as_double();  // the controller judges the value
+  }
+  entry.trajectory = std::move(payload);
   return entry;
 }
 

@@ -2,7 +2,8 @@
 // independently, positions-only segments stretched inside the limits, seeded random timed
 // trajectories accepted or refused exactly as an independent sampling through Franka's checks
 // says, untimed ones timed through every waypoint with no Franka violation, bad input,
-// allocation.
+// allocation; untimed ones blended: every waypoint passed within the tolerance on the command
+// ticks, faster than through every waypoint exactly.
 #include "helix/planners/joint_trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include "allocation_counter.hpp"
 #include "config/robot_model_loader.hpp"
 #include "helix/planners/franka_signal_check.hpp"
+#include "helix/planners/trajectory_blend.hpp"
 
 namespace helix {
 namespace {
@@ -472,6 +474,120 @@ TEST(JointTrajectory, SamplingAllocatesNothing) {
   }
   EXPECT_EQ(guard.count(), 0);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// The largest joint's distance from w to the nearest command-tick sample of the whole
+// trajectory: measured here over every tick, independently of plan_blended's windows.
+double nearest_tick_distance(const Trajectory& tr, const Vec7& w, double dt) {
+  double nearest = INFINITY;
+  const long ticks = std::lround(std::ceil(tr.duration() / dt));
+  for (long m = 0; m <= ticks; ++m) {
+    nearest = std::min(nearest, (tr.at(std::min(m * dt, tr.duration())).q - w).cwiseAbs().maxCoeff());
+  }
+  return nearest;
+}
+
+struct BlendCase {
+  std::array<JointWaypoint<7>, 256> waypoints{};
+  int count = 0;
+  OtgState<7> start;
+};
+
+// A dense sampled path: 200 waypoints about 0.01 rad apart on a smooth closed curve.
+std::unique_ptr<BlendCase> dense_curve(const Profile& p) {
+  auto c = std::make_unique<BlendCase>();
+  c->start.q = 0.5 * (p.q_min + p.q_max);
+  c->count = 200;
+  for (int k = 0; k < c->count; ++k) {
+    const double s = 2.0 * M_PI * (k + 1) / c->count;
+    Vec7 q = c->start.q;
+    for (int i = 0; i < 7; ++i) q(i) += 0.3 * std::sin(s + 0.7 * i) - 0.3 * std::sin(0.7 * i);
+    c->waypoints[static_cast<size_t>(k)] = point(q, std::nullopt);
+  }
+  return c;
+}
+
+TEST(TrajectoryBlend, DensePathPassesEveryWaypointWithinTheToleranceAndFaster) {
+  const Profile p = panda_fci();
+  constexpr double dt = 0.001;
+  const auto c = dense_curve(p);
+  auto exact = make_trajectory();
+  BlendReport none;
+  ASSERT_TRUE(plan_blended(c->waypoints.data(), c->count, 0.0, c->start, p.limits, p.q_min, p.q_max, dt, *exact, none).ok());
+  EXPECT_EQ(none.blended, 0);
+  EXPECT_EQ(exact->size(), c->count);
+  for (const double tolerance : {0.001, 0.005, 0.02}) {
+    const std::string what = "tolerance " + std::to_string(tolerance);
+    auto blended = make_trajectory();
+    BlendReport report;
+    const TrajectoryResult r =
+        plan_blended(c->waypoints.data(), c->count, tolerance, c->start, p.limits, p.q_min, p.q_max, dt, *blended, report);
+    ASSERT_TRUE(r.ok()) << what << " " << to_string(r.status);
+    EXPECT_TRUE(blended->check(p.limits, p.q_min, p.q_max, dt).ok()) << what;
+    EXPECT_EQ(blended->size() + report.blended, c->count) << what;
+    EXPECT_GT(report.blended, c->count / 2) << what;
+    EXPECT_LE(report.max_distance, tolerance) << what;
+    double worst = 0.0;
+    for (int k = 0; k < c->count; ++k) {
+      worst = std::max(worst, nearest_tick_distance(*blended, c->waypoints[static_cast<size_t>(k)].q, dt));
+    }
+    EXPECT_LE(worst, tolerance) << what;
+    EXPECT_NEAR(worst, report.max_distance, 1e-12) << what << ": the report is what was measured";
+    const Vec7 end = blended->at(blended->duration()).q;
+    for (int i = 0; i < 7; ++i) EXPECT_NEAR(end(i), c->waypoints[199].q(i), 1e-9) << what << " ends exactly";
+    std::printf("%s: %d of %d blended (nearest within %.4g rad), %d plans, %.4f s against %.4f s exactly\n",
+                what.c_str(), report.blended, c->count, worst, report.rounds, blended->duration(), exact->duration());
+    EXPECT_LT(blended->duration(), 0.8 * exact->duration()) << what;
+  }
+}
+
+TEST(TrajectoryBlend, SeededRandomWalksStayWithinToleranceAndFrankasChecks) {
+  const Profile p = panda_fci();
+  constexpr double dt = 0.001;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto c = std::make_unique<BlendCase>();
+  auto tr = make_trajectory();
+  int blended_total = 0, slower = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    c->start = OtgState<7>{};
+    for (int i = 0; i < 7; ++i) c->start.q(i) = p.q_min(i) + (p.q_max(i) - p.q_min(i)) * (0.3 + 0.4 * u(rng));
+    c->count = 5 + trial * 5;
+    Vec7 q = c->start.q, drift;
+    for (int i = 0; i < 7; ++i) drift(i) = 0.04 * (u(rng) - 0.5);
+    for (int k = 0; k < c->count; ++k) {
+      for (int i = 0; i < 7; ++i) {
+        q(i) = std::clamp(q(i) + drift(i) + 0.02 * (u(rng) - 0.5), p.q_min(i) + 0.05, p.q_max(i) - 0.05);
+      }
+      c->waypoints[static_cast<size_t>(k)] = point(q, std::nullopt);
+    }
+    const double tolerance = std::array{0.002, 0.01, 0.05}[static_cast<size_t>(trial % 3)];
+    const std::string what = "trial " + std::to_string(trial) + " tolerance " + std::to_string(tolerance);
+    BlendReport report;
+    const TrajectoryResult r =
+        plan_blended(c->waypoints.data(), c->count, tolerance, c->start, p.limits, p.q_min, p.q_max, dt, *tr, report);
+    ASSERT_TRUE(r.ok()) << what << " " << to_string(r.status);
+    ASSERT_TRUE(tr->check(p.limits, p.q_min, p.q_max, dt).ok()) << what;
+    FrankaSignalCheck<7> franka(p.limits.v_max, p.limits.a_max, p.limits.j_max, dt);
+    franka.reset(c->start.q, c->start.dq, c->start.ddq);
+    franka.begin_motion();
+    const long ticks = std::lround(std::ceil(tr->duration() / dt));
+    for (long m = 1; m <= ticks; ++m) franka.push(tr->at(m * dt).q);
+    franka.end_motion();
+    EXPECT_EQ(franka.counts().total(), 0) << what;
+    for (int k = 0; k < c->count; ++k) {
+      ASSERT_LE(nearest_tick_distance(*tr, c->waypoints[static_cast<size_t>(k)].q, dt), tolerance)
+          << what << " waypoint " << k;
+    }
+    blended_total += report.blended;
+    const double blended_duration = tr->duration();
+    BlendReport none;
+    ASSERT_TRUE(plan_blended(c->waypoints.data(), c->count, 0.0, c->start, p.limits, p.q_min, p.q_max, dt, *tr, none).ok());
+    if (blended_duration > tr->duration()) ++slower;
+  }
+  std::printf("%d waypoints blended in 30 walks; %d walks slower blended than exact\n", blended_total, slower);
+  EXPECT_GT(blended_total, 100);
+  EXPECT_EQ(slower, 0);
 }
 
 }  // namespace

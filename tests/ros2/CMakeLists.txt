@@ -13,7 +13,9 @@ find_program(HELIX_IDLC idlc REQUIRED)
 enable_language(C)  # idlc writes C
 
 set(cyclone_types builtin_interfaces/msg/Time builtin_interfaces/msg/Duration std_msgs/msg/Header
-  sensor_msgs/msg/JointState trajectory_msgs/msg/JointTrajectoryPoint trajectory_msgs/msg/JointTrajectory)
+  sensor_msgs/msg/JointState trajectory_msgs/msg/JointTrajectoryPoint trajectory_msgs/msg/JointTrajectory
+  geometry_msgs/msg/Vector3 geometry_msgs/msg/Quaternion geometry_msgs/msg/Transform geometry_msgs/msg/Twist
+  trajectory_msgs/msg/MultiDOFJointTrajectoryPoint control_msgs/msg/JointTrajectoryControllerState)
 set(ros2_idl_dir ${PROJECT_SOURCE_DIR}/idl/ros2)
 set(cyclone_out ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(cyclone_sources "")
@@ -31,7 +33,7 @@ foreach(type ${cyclone_types})
   list(APPEND cyclone_sources ${outputs})
 endforeach()
 
-foreach(tool cyclone_joint_states_probe cyclone_joint_trajectory_publisher)
+foreach(tool cyclone_joint_states_probe cyclone_controller_state_probe cyclone_joint_trajectory_publisher)
   add_executable(${tool} ${tool}.cpp ${cyclone_sources})
   target_include_directories(${tool} SYSTEM PRIVATE ${cyclone_out})
   target_link_libraries(${tool} PRIVATE CycloneDDS::ddsc)
@@ -39,4 +41,5 @@ endforeach()
 set_source_files_properties(${cyclone_sources} PROPERTIES COMPILE_OPTIONS -w)
 
 helix_add_test(ros2_cyclone_test SOURCES test_ros2_cyclone.cpp LIBS helix::dds helix::config)
-add_dependencies(ros2_cyclone_test helixd helixctl cyclone_joint_states_probe cyclone_joint_trajectory_publisher)
+add_dependencies(ros2_cyclone_test helixd helixctl cyclone_joint_states_probe cyclone_controller_state_probe
+  cyclone_joint_trajectory_publisher)

@@ -2,10 +2,13 @@
 // process (cyclone_joint_states_probe), on loopback without multicast
 // (config/dds/cyclone_loopback.xml). It receives rt/joint_states with Franka's names and the
 // measured values while helixctl moves the arm; it finds helixd on ROS_DOMAIN_ID; and with
-// ros2.enabled: false there is nothing for it. Domains 203..205.
+// ros2.enabled: false there is nothing for it. A Cyclone publisher drives the arm through
+// rt/<controller>/joint_trajectory while a Cyclone reader follows rt/<controller>/
+// controller_state. Domains 203..206.
 #include <gtest/gtest.h>
 #include <time.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -161,6 +164,43 @@ TEST_F(CycloneSubscriber, ReceivesJointStatesWithFrankasNamesWhileHelixdMoves) {
   EXPECT_GT(now_ns - samples.back().stamp_ns, 0);
 }
 
+// The controller state probe's "sample ..." lines: names, then for reference, feedback,
+// error, output, desired and actual their positions and velocities.
+struct ControllerStateSample {
+  std::vector<std::string> names;
+  std::array<std::vector<double>, 12> values;  // [2k]: positions, [2k+1]: velocities of point k
+  int multi_dof_names = -1;
+  int multi_dof_transforms = -1;
+  const std::vector<double>& positions(int point) const { return values[static_cast<size_t>(2 * point)]; }
+  const std::vector<double>& velocities(int point) const { return values[static_cast<size_t>(2 * point + 1)]; }
+};
+enum ControllerStatePoint { kReference, kFeedback, kError, kOutput, kDesired, kActual };
+
+std::vector<ControllerStateSample> parse_controller_states(const std::string& log) {
+  std::vector<ControllerStateSample> samples;
+  std::istringstream lines(log);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream in(line);
+    std::string word;
+    in >> word;
+    if (word != "sample") continue;
+    ControllerStateSample s;
+    int64_t sec = 0, nanosec = 0;
+    size_t count = 0;
+    in >> sec >> nanosec >> count;
+    s.names.resize(count);
+    for (auto& n : s.names) in >> n;
+    for (auto& v : s.values) {
+      v.resize(count);
+      for (double& x : v) in >> x;
+    }
+    in >> word >> s.multi_dof_names >> s.multi_dof_transforms;
+    if (in && word == "multi_dof") samples.push_back(s);
+  }
+  return samples;
+}
+
 // The measured q from helixctl state ("... q q1 q2 ... dq ...").
 std::vector<double> measured_q(int domain, const std::string& prefix) {
   const testing::CommandResult r = run_command(kBin + "/helixctl --domain " + std::to_string(domain) + " --prefix " +
@@ -187,6 +227,11 @@ testing::CommandResult publish_trajectory(int domain, const std::string& names, 
 TEST_F(CycloneSubscriber, PublishesAJointTrajectoryAndTheArmArrives) {
   Helixd helixd("trajectory", 206, "t206");
   ASSERT_EQ(measured_q(206, "t206").size(), 7u) << helixd.process().log();
+  // /joint_trajectory_controller/controller_state seen the same way while the arm moves.
+  ChildProcess state_probe({kBin + "/cyclone_controller_state_probe", "--domain", "206", "--seconds", "60", "--config",
+                            kCycloneConfig, "--controller", "joint_trajectory_controller"},
+                           ::testing::TempDir() + "cyclone_controller_state_probe.log");
+  ASSERT_TRUE(wait_for_text(state_probe, "sample ", helix::testing::kDiscoveryTimeout)) << state_probe.log();
   // Joint 7 first; the values in degrees are the model order's {10, -10, 5, -100, 0, 95, 20}.
   const std::string names = "panda_joint7,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6";
   const double goal_deg[7] = {10, -10, 5, -100, 0, 95, 20};
@@ -209,6 +254,31 @@ TEST_F(CycloneSubscriber, PublishesAJointTrajectoryAndTheArmArrives) {
     for (size_t i = 0; i < q.size(); ++i) arrived = arrived && std::abs(q[i] - goal_deg[i] * kDeg) < 2e-3;
   }
   EXPECT_TRUE(arrived) << helixd.process().log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a few more states at rest
+  const std::vector<ControllerStateSample> states = parse_controller_states(state_probe.log());
+  ASSERT_GE(states.size(), 20u) << state_probe.log();
+  bool seen_moving = false;
+  for (const ControllerStateSample& c : states) {
+    ASSERT_EQ(c.names.size(), 7u);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(c.names[static_cast<size_t>(i)], "panda_joint" + std::to_string(i + 1));
+    for (size_t i = 0; i < 7; ++i) {
+      EXPECT_NEAR(c.positions(kError)[i], c.positions(kReference)[i] - c.positions(kFeedback)[i], 1e-12);
+      EXPECT_NEAR(c.velocities(kError)[i], c.velocities(kReference)[i] - c.velocities(kFeedback)[i], 1e-12);
+      // The simulated arm follows its command within a tick's motion.
+      EXPECT_LT(std::abs(c.positions(kError)[i]), 0.01) << "joint " << i + 1;
+      EXPECT_EQ(c.positions(kOutput)[i], c.positions(kReference)[i]);
+      EXPECT_EQ(c.positions(kDesired)[i], c.positions(kReference)[i]);
+      EXPECT_EQ(c.velocities(kActual)[i], c.velocities(kFeedback)[i]);
+      seen_moving = seen_moving || std::abs(c.velocities(kFeedback)[i]) > 0.05;
+    }
+    EXPECT_EQ(c.multi_dof_names, 0);
+    EXPECT_EQ(c.multi_dof_transforms, 0);
+  }
+  EXPECT_TRUE(seen_moving) << "no controller state on the way";
+  for (size_t i = 0; i < 7; ++i) {
+    EXPECT_NEAR(states.back().positions(kFeedback)[i], goal_deg[i] * kDeg, 2e-3) << "joint " << i + 1 << " at the end";
+    EXPECT_NEAR(states.back().positions(kReference)[i], goal_deg[i] * kDeg, 2e-3) << "joint " << i + 1;
+  }
 
   sent = publish_trajectory(206, "elbow,panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6",
                             "1,0,0,0,0,-1.5,0,1.5");

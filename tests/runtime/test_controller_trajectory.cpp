@@ -248,6 +248,62 @@ TEST(ControllerTrajectory, UntimedTrajectoryIsTimedThroughEveryWaypoint) {
   EXPECT_NEAR(durations[1], 2.0 * durations[0], 0.01 * durations[0]);
 }
 
+// A dense untimed path (120 waypoints 0.5 deg apart on a curve) with a blend tolerance: the
+// commanded stream passes every waypoint within it, ends exactly at the last, stays within
+// Franka's checks, and takes less time than through every waypoint exactly; the reply says so.
+TEST(ControllerTrajectory, BlendedUntimedTrajectoryPassesEveryWaypointWithinTheTolerance) {
+  const config::DaemonConfig config = fci_config();
+  Waypoints w(120);
+  for (size_t k = 0; k < w.size(); ++k) {
+    const double s = 2.0 * M_PI * static_cast<double>(k + 1) / static_cast<double>(w.size());
+    w[k].q = start_q();
+    for (int i = 0; i < 7; ++i) w[k].q(i) += 0.15 * (std::sin(s + 0.6 * i) - std::sin(0.6 * i));
+  }
+  constexpr double kTolerance = 0.005;
+  double durations[2] = {0, 0};
+  for (int blended = 0; blended < 2; ++blended) {
+    SCOPED_TRACE(blended ? "blended" : "exact");
+    auto points = payload_of(w);
+    points->blend_tolerance_rad = blended ? kTolerance : 0.0;
+    TrajectoryRun r(config, {trajectory_entry(20, 1, points)}, 12000);
+    r.run();
+    const std::string reason = last_reason(r.io, 1);
+    ASSERT_EQ(reply_kinds(r.io, 1).back(), ReplyKind::kCompleted) << reason;
+    ASSERT_EQ(std::sscanf(reason.c_str(), "120 waypoints in %lf s", &durations[blended]), 1) << reason;
+    int said_blended = 0;
+    double said_within = 0.0;
+    const size_t at = reason.find("; ");
+    if (blended) {
+      std::printf("blended: %s\n", reason.c_str());
+      ASSERT_NE(at, std::string::npos) << reason;
+      ASSERT_EQ(std::sscanf(reason.c_str() + at, "; %d blended, within %lf rad", &said_blended, &said_within), 2)
+          << reason;
+      EXPECT_GT(said_blended, 60) << reason;
+    } else {
+      EXPECT_EQ(at, std::string::npos) << reason;
+    }
+    double worst = 0.0;
+    for (size_t k = 0; k < w.size(); ++k) {
+      double nearest = 1e9;
+      for (size_t t = 20; t < r.recorder.records.size(); ++t) {
+        nearest = std::min(nearest, (r.q_cmd(t) - w[k].q).cwiseAbs().maxCoeff());
+      }
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LE(worst, blended ? kTolerance : model_limits(config).v_max.maxCoeff() * 1e-3);
+    // The reply's figure (3 digits) is measured on the same command ticks, near each waypoint's
+    // place on the path: no nearer tick elsewhere can make it smaller than this.
+    if (blended) {
+      EXPECT_LE(worst, said_within * 1.005) << "the reply's figure is the commanded stream's";
+    }
+    EXPECT_LE((r.q_cmd(r.recorder.records.size() - 1) - w.back().q).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(signal_violations(r), 0);
+    EXPECT_EQ(r.io.last_status().enforcer_cuts, 0u);
+  }
+  std::printf("120 waypoints: %.4f s exactly, %.4f s blended within %.3g rad\n", durations[0], durations[1], kTolerance);
+  EXPECT_LT(durations[1], 0.8 * durations[0]);
+}
+
 // A first waypoint too soon, a velocity jump and an end in motion are refused before the arm
 // moves; the reason names the waypoint and the joint.
 TEST(ControllerTrajectory, InfeasibleTrajectoriesAreRefusedBeforeTheArmMoves) {
@@ -320,6 +376,12 @@ TEST(ControllerTrajectory, MalformedTrajectoriesAreRejected) {
       {"range", [](TrajectoryPayload& p) { p.q[0][3] = 0.5; }, "waypoint 1: q4 = 0.5 rad is outside"},
       {"count", [](TrajectoryPayload& p) { p.point_count = 300; }, "300 waypoints: at most 256"},
       {"accelerations alone", [](TrajectoryPayload& p) { p.has_accelerations = true; }, "accelerations given without"},
+      {"blend of timed", [](TrajectoryPayload& p) { p.blend_tolerance_rad = 0.01; },
+       "a blend tolerance applies to untimed waypoints of positions only (these have times)"},
+      {"blend too large", [](TrajectoryPayload& p) { p.blend_tolerance_rad = 0.6; },
+       "blend tolerance 0.6 rad is outside [0, 0.5] rad"},
+      {"blend NaN", [](TrajectoryPayload& p) { p.blend_tolerance_rad = std::nan(""); }, "blend tolerance nan rad"},
+      {"blend negative", [](TrajectoryPayload& p) { p.blend_tolerance_rad = -0.01; }, "blend tolerance -0.01 rad"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -386,7 +448,7 @@ TEST(ControllerTrajectory, ScriptTakesAFileOrPoints) {
     ASSERT_NE(f, nullptr);
     std::fputs("requests:\n"
                "  - {tick: 10, kind: execute_trajectory, file: wave.csv}\n"
-               "  - {tick: 2500, kind: execute_trajectory, points: [{q_deg: [5, 0, 0, -90, 0, 90, 0]},"
+               "  - {tick: 2500, kind: execute_trajectory, blend_tolerance: 0.01, points: [{q_deg: [5, 0, 0, -90, 0, 90, 0]},"
                " {q_deg: [0, 0, 0, -90, 0, 90, 0]}]}\n"
                "  - {tick: 4500, kind: execute_trajectory, points: []}\n",
                f);
@@ -400,6 +462,8 @@ TEST(ControllerTrajectory, ScriptTakesAFileOrPoints) {
   EXPECT_DOUBLE_EQ(script[0].trajectory->q[0][0], 0.1);
   EXPECT_FALSE(script[1].trajectory->has_times);
   EXPECT_NEAR(script[1].trajectory->q[0][0], 5 * kDeg, 1e-15);
+  EXPECT_EQ(script[1].trajectory->blend_tolerance_rad, 0.01);
+  EXPECT_EQ(script[0].trajectory->blend_tolerance_rad, 0.0);
   EXPECT_EQ(script[2].trajectory->point_count, 0);
   TrajectoryRun r(fci_config(), script, 5000);
   r.run();

@@ -190,6 +190,26 @@ TEST(HelixdOverDds, HelixctlRunsTrajectoryFiles) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("timed by helix, jerk-limited"), std::string::npos) << r.output;
 
+  // A dense untimed path with --blend: most interior waypoints passed within 0.01 rad.
+  std::string dense = "q1,q2,q3,q4,q5,q6,q7\n";
+  for (int k = 1; k <= 40; ++k) {
+    dense += std::to_string(0.005 * k) + ",0,0,-1.5707963,0," + std::to_string(1.5707963 + 0.002 * k * k / 40.0) +
+             ",0\n";
+  }
+  const std::string dense_file = write("dense.csv", dense);
+  r = run_command(daemon.ctl("run-trajectory --blend 0.01 " + dense_file));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("completed (40 waypoints in "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" blended, within "), std::string::npos) << r.output;
+  // A blend for a timed file, and one beyond its range: bad input, the daemon never asked.
+  r = run_command(daemon.ctl("run-trajectory --blend 0.01 " + timed));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'--blend': applies to untimed waypoints of positions only (this file has a t column)"),
+            std::string::npos)
+      << r.output;
+  r = run_command(daemon.ctl("run-trajectory --blend 0.7 " + untimed));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+
   const std::string soon = write("soon.csv", "t,q1,q2,q3,q4,q5,q6,q7\n0.05,1,0,0,-1.5707963,0,1.5707963,0\n");
   r = run_command(daemon.ctl("run-trajectory " + soon));
   EXPECT_EQ(r.exit_code, 1) << r.output;

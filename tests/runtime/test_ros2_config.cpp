@@ -27,6 +27,7 @@ TEST(Ros2Config, ShippedFileTurnsItOnAtTwoHundredFiftyHertz) {
   EXPECT_EQ(c.ros2.joint_prefix, "");
   EXPECT_EQ(c.ros2.controller_name, "joint_trajectory_controller");
   EXPECT_EQ(c.ros2.joint_states_rate_hz, 250.0);
+  EXPECT_EQ(c.ros2.controller_state_rate_hz, 50.0);
   EXPECT_EQ(c.robot.ros_joint_names.front(), "panda_joint1");
 }
 
@@ -35,11 +36,13 @@ TEST(Ros2Config, BlockIsReadKeyByKey) {
   text = with_line("joint_prefix", "joint_prefix: left_", text);
   text = with_line("controller_name", "controller_name: arm_controller", text);
   text = with_line("joint_states_rate_hz", "joint_states_rate_hz: 100", text);
+  text = with_line("controller_state_rate_hz", "controller_state_rate_hz: 25", text);
   const DaemonConfig c = load_daemon_config(write_config("ros2.yaml", text));
   EXPECT_FALSE(c.ros2.enabled);
   EXPECT_EQ(c.ros2.joint_prefix, "left_");
   EXPECT_EQ(c.ros2.controller_name, "arm_controller");
   EXPECT_EQ(c.ros2.joint_states_rate_hz, 100.0);
+  EXPECT_EQ(c.ros2.controller_state_rate_hz, 25.0);
 }
 
 TEST(Ros2Config, BadValuesNameLineAndKey) {
@@ -67,6 +70,10 @@ TEST(Ros2Config, BadValuesNameLineAndKey) {
        "must be positive"},
       {"rate_high.yaml", with_line("joint_states_rate_hz", "joint_states_rate_hz: 2000"), 0,
        "ros2.joint_states_rate_hz", "cannot exceed rate_hz"},
+      {"state_rate.yaml", with_line("controller_state_rate_hz", "controller_state_rate_hz: -5"), 0,
+       "ros2.controller_state_rate_hz", "must be positive"},
+      {"state_rate_high.yaml", with_line("controller_state_rate_hz", "controller_state_rate_hz: 1001"), 0,
+       "ros2.controller_state_rate_hz", "cannot exceed rate_hz"},
       {"rate_text.yaml", with_line("joint_states_rate_hz", "joint_states_rate_hz: fast"), 0,
        "ros2.joint_states_rate_hz", "number"},
   };

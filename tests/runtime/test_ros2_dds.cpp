@@ -1,7 +1,9 @@
 // rt/joint_states as ROS 2 expects it, seen from a second Fast DDS participant: the type name
 // (pkg::msg::dds_::Type_), no key, no type object, ROS 2's default QoS (a reader on exactly
 // those defaults matches and receives), the names, frame and values; the rate decimation;
-// nothing on rt/ without ROS 2 settings; ROS_DOMAIN_ID. Domains 200..202.
+// nothing on rt/ without ROS 2 settings; ROS_DOMAIN_ID. Domains 200..202. The same for
+// rt/<controller>/controller_state, and the pairing of a tick's state and command there:
+// domains 207, 208.
 #include <gtest/gtest.h>
 #include <time.h>
 
@@ -24,6 +26,8 @@
 #include "dds/ros2_joint_states.hpp"
 #include "dds_test_support.hpp"
 #include "helix/input_error.hpp"
+#include "control_msgs/msg/JointTrajectoryControllerStatePubSubTypes.h"
+#include "dds/ros2_controller_state.hpp"
 #include "sensor_msgs/msg/JointStatePubSubTypes.h"
 
 namespace helix::dds {
@@ -108,10 +112,46 @@ runtime::JointStateSample sample_at_tick(uint64_t tick) {
   return s;
 }
 
+// The loop's command of the same tick: a little ahead of the measured state.
+runtime::JointCommandSample command_at_tick(uint64_t tick) {
+  const runtime::JointStateSample state = sample_at_tick(tick);
+  runtime::JointCommandSample c;
+  c.sequence = tick;
+  c.time_s = state.time_s;
+  c.joint_count = 7;
+  for (int i = 0; i < 7; ++i) {
+    c.q[i] = state.q[i] + 0.001 * (i + 1);
+    c.dq[i] = state.dq[i] + 0.002;
+  }
+  return c;
+}
+
 double realtime_now_s() {
   timespec t{};
   clock_gettime(CLOCK_REALTIME, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// A reader on ROS 2's defaults, written out here (rmw_qos_profile_default), not helix's; null
+// unless it matched a writer within the discovery timeout.
+fdds::DataReader* matched_ros2_reader(DdsParticipant& participant, fdds::Topic& topic) {
+  fdds::DataReaderQos reader_qos = fdds::DATAREADER_QOS_DEFAULT;
+  reader_qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  reader_qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  reader_qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  reader_qos.history().depth = 10;
+  reader_qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  fdds::DataReader* reader = participant.subscriber().create_datareader(&topic, reader_qos);
+  if (reader == nullptr) return nullptr;
+  const auto deadline = std::chrono::steady_clock::now() + kDiscoveryTimeout;
+  fdds::SubscriptionMatchedStatus matched;
+  while (reader->get_subscription_matched_status(matched) == ReturnCode_t::RETCODE_OK && matched.current_count == 0 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (matched.current_count == 1) return reader;
+  participant.subscriber().delete_datareader(reader);
+  return nullptr;
 }
 
 TEST(Ros2JointStatesOnTheWire, TypeNameQosAndContentAsRos2ExpectsThem) {
@@ -137,23 +177,9 @@ TEST(Ros2JointStatesOnTheWire, TypeNameQosAndContentAsRos2ExpectsThem) {
   EXPECT_EQ(writer_qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(writer_qos.history().depth, 10);
 
-  // A reader on ROS 2's defaults, written out here (rmw_qos_profile_default), not helix's.
-  fdds::DataReaderQos reader_qos = fdds::DATAREADER_QOS_DEFAULT;
-  reader_qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  reader_qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  reader_qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  reader_qos.history().depth = 10;
-  reader_qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  fdds::DataReader* reader = ros_side.subscriber().create_datareader(
-      &ros_side.topic_outside_prefix<sensor_msgs::msg::JointStatePubSubType>("rt/joint_states"), reader_qos);
+  fdds::DataReader* reader = matched_ros2_reader(
+      ros_side, ros_side.topic_outside_prefix<sensor_msgs::msg::JointStatePubSubType>("rt/joint_states"));
   ASSERT_NE(reader, nullptr);
-  const auto deadline = std::chrono::steady_clock::now() + kDiscoveryTimeout;
-  fdds::SubscriptionMatchedStatus matched;
-  while (reader->get_subscription_matched_status(matched) == ReturnCode_t::RETCODE_OK && matched.current_count == 0 &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_EQ(matched.current_count, 1);
 
   // The loop's side: one sample a millisecond, as a 1 kHz loop hands them over.
   const double sent_at_s = realtime_now_s();
@@ -211,6 +237,122 @@ TEST(Ros2JointStates, DecimatesTheLoopsTicksToTheConfiguredRate) {
   states.offer(six_joints, 0);
   EXPECT_EQ(states.written(), 0u);
   EXPECT_EQ(states.mismatched(), 1u);
+}
+
+TEST(Ros2ControllerStateOnTheWire, TypeNameQosAndContentAsJointTrajectoryControllerPublishesThem) {
+  WriterCatalogue catalogue;
+  const DdsSettings settings = dds_test_settings(207, "t207");
+  DdsParticipant ros_side(settings, "ros2_side", &catalogue);
+  DdsParticipant daemon_side(settings, "daemon");
+  const Ros2Settings ros2 = panda_settings();
+  DdsControllerIo io(daemon_side, &ros2);
+
+  const std::string topic = "rt/joint_trajectory_controller/controller_state";
+  SeenWriter writer;
+  ASSERT_TRUE(catalogue.wait_for(topic, kDiscoveryTimeout, &writer));
+  EXPECT_EQ(writer.type_name, "control_msgs::msg::dds_::JointTrajectoryControllerState_");
+  EXPECT_EQ(writer.topic_kind, eprosima::fastrtps::rtps::NO_KEY);
+  EXPECT_FALSE(writer.type_object);
+  EXPECT_EQ(writer.reliability, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer.durability, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_TRUE(writer.representations.empty() || writer.representations.front() == fdds::XCDR_DATA_REPRESENTATION);
+  fdds::DataReader* reader = matched_ros2_reader(
+      ros_side, ros_side.topic_outside_prefix<control_msgs::msg::JointTrajectoryControllerStatePubSubType>(topic));
+  ASSERT_NE(reader, nullptr);
+
+  // A 1 kHz loop's state and command each tick, for 0.3 s.
+  const double sent_at_s = realtime_now_s();
+  for (uint64_t tick = 0; tick < 300; ++tick) {
+    io.publish_joint_state(sample_at_tick(tick));
+    io.publish_joint_command(command_at_tick(tick));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  control_msgs::msg::JointTrajectoryControllerState m;
+  fdds::SampleInfo info;
+  int samples = 0;
+  const auto read_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (samples < 3 && std::chrono::steady_clock::now() < read_deadline) {
+    if (reader->take_next_sample(&m, &info) != ReturnCode_t::RETCODE_OK) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    if (!info.valid_data) continue;
+    ++samples;
+    ASSERT_EQ(m.joint_names().size(), 7u);
+    EXPECT_EQ(m.joint_names()[0], "panda_joint1");
+    EXPECT_EQ(m.joint_names()[6], "panda_joint7");
+    EXPECT_EQ(m.header().frame_id(), "panda_link0");
+    for (const auto* point : {&m.reference(), &m.feedback(), &m.error(), &m.output(), &m.desired(), &m.actual()}) {
+      ASSERT_EQ(point->positions().size(), 7u);
+      ASSERT_EQ(point->velocities().size(), 7u);
+      EXPECT_TRUE(point->accelerations().empty());
+      EXPECT_TRUE(point->effort().empty());
+    }
+    // The tick, from the feedback's joint 1: 50 Hz of a 1 kHz loop is every 20th.
+    const double tick = std::round(m.feedback().positions()[0] / 1e-4);
+    EXPECT_EQ(std::fmod(tick, 20.0), 0.0) << tick;
+    const runtime::JointStateSample state = sample_at_tick(static_cast<uint64_t>(tick));
+    const runtime::JointCommandSample command = command_at_tick(static_cast<uint64_t>(tick));
+    for (size_t i = 0; i < 7; ++i) {
+      EXPECT_EQ(m.feedback().positions()[i], state.q[i]) << i;
+      EXPECT_EQ(m.feedback().velocities()[i], state.dq[i]) << i;
+      EXPECT_EQ(m.reference().positions()[i], command.q[i]) << "the same tick's command, joint " << i;
+      EXPECT_EQ(m.reference().velocities()[i], command.dq[i]) << i;
+      EXPECT_NEAR(m.error().positions()[i], 0.001 * static_cast<double>(i + 1), 1e-12) << i;
+      EXPECT_NEAR(m.error().velocities()[i], 0.002, 1e-12) << i;
+    }
+    EXPECT_EQ(m.output().positions(), m.reference().positions());
+    EXPECT_EQ(m.desired().positions(), m.reference().positions());
+    EXPECT_EQ(m.desired().velocities(), m.reference().velocities());
+    EXPECT_EQ(m.actual().positions(), m.feedback().positions());
+    EXPECT_TRUE(m.multi_dof_joint_names().empty());
+    EXPECT_TRUE(m.multi_dof_reference().transforms().empty());
+    EXPECT_TRUE(m.multi_dof_actual().velocities().empty());
+    const double stamp_s = m.header().stamp().sec() + 1e-9 * m.header().stamp().nanosec();
+    EXPECT_GT(stamp_s, sent_at_s - 1.0);
+    EXPECT_LT(stamp_s, realtime_now_s() + 1.0);
+  }
+  EXPECT_EQ(samples, 3);
+  EXPECT_GE(io.ros2_controller_state_written(), 3u);
+  ros_side.subscriber().delete_datareader(reader);
+}
+
+TEST(Ros2ControllerState, PublishesAtItsRateEachTicksStateWithThatTicksCommand) {
+  const DdsSettings settings = dds_test_settings(208, "t208");
+  DdsParticipant participant(settings, "daemon");
+  for (const auto& [rate_hz, expected] : {std::pair{50.0, 50u}, {1000.0, 1000u}, {30.0, 30u}}) {
+    Ros2Settings ros2 = panda_settings();
+    ros2.controller_state_rate_hz = rate_hz;
+    Ros2ControllerState state(participant, ros2);
+    // One second of a 1 kHz loop, as the DDS thread sees it: several ticks' states, then
+    // their commands.
+    for (uint64_t tick = 0; tick < 1000; tick += 4) {
+      for (uint64_t k = tick; k < tick + 4; ++k) state.offer_state(sample_at_tick(k), 0);
+      for (uint64_t k = tick; k < tick + 4; ++k) state.offer_command(command_at_tick(k));
+    }
+    EXPECT_EQ(state.written(), expected) << rate_hz << " Hz";
+  }
+  Ros2ControllerState state(participant, panda_settings());
+  // A state without its command yet is not written; an older command does not complete it.
+  state.offer_state(sample_at_tick(10), 0);
+  state.offer_command(command_at_tick(9));
+  EXPECT_EQ(state.written(), 0u);
+  // Its own command was dropped: the next one completes it.
+  state.offer_command(command_at_tick(11));
+  EXPECT_EQ(state.written(), 1u);
+  state.offer_command(command_at_tick(12));
+  EXPECT_EQ(state.written(), 1u) << "one write a due state";
+  // Far more due states than commands (a stalled DDS thread): the newest 16 wait, and one
+  // command completes them all.
+  Ros2Settings every_tick = panda_settings();
+  every_tick.controller_state_rate_hz = 1000.0;
+  Ros2ControllerState backlog(participant, every_tick);
+  for (uint64_t k = 0; k < 40; ++k) backlog.offer_state(sample_at_tick(k), 0);
+  backlog.offer_command(command_at_tick(39));
+  EXPECT_EQ(backlog.written(), 16u);
+  Ros2Settings zero = panda_settings();
+  zero.controller_state_rate_hz = 0.0;
+  EXPECT_THROW(Ros2ControllerState(participant, zero), InputError);
 }
 
 TEST(Ros2Disabled, WithoutRos2SettingsNothingIsWrittenOnRtTopics) {

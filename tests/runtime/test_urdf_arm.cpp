@@ -241,5 +241,50 @@ TEST(UrdfArmsInHelixd, SliderArmFourJoints) {
       {"slider_arm.urdf", "base", "wrist", "gripper", {0.4, 0.1, 0.5, -0.6}, {}, {0.6, 0.05, 0.7, -0.4}});
 }
 
+// A straight line through the UR5e's wrist singularity: from q5 = +0.3 rad to the pose at
+// q5 = -0.3 rad (the other joints the same), the tool turning about joint 5's axis. The path
+// must pass q5 = 0, where joints 4 and 6 align and the Jacobian loses a rank: refused before
+// the arm moves, naming the fraction. The same line stopped short of the singularity (to
+// q5 = +0.1) is followed.
+TEST(UrdfArmsInHelixd, Ur5eLineThroughTheWristSingularityIsRefusedBeforeMoving) {
+  const std::vector<double> q_start = {0.2, -1.3, 1.5, -1.8, 0.3, 0.3};
+  std::string start_deg = "[";
+  for (size_t i = 0; i < q_start.size(); ++i) {
+    start_deg += (i ? ", " : "") + std::to_string(q_start[i] * 180.0 / std::numbers::pi);
+  }
+  const std::string config_file = scratch().write(
+      "ur5e-singular.yaml",
+      with_urdf_arm("robot_model: {urdf: " + kUrdf + "ur5e.urdf, base_link: base_link, tip_link: wrist_3_link}",
+                    "tool0", start_deg + "]"));
+  const config::DaemonConfig config = config::load_daemon_config(config_file);
+  const ArmModel<6> model = make_arm_model<6>(config.robot, "tool0");
+  for (const double q5_goal : {-0.3, 0.1}) {
+    SCOPED_TRACE("q5 goal " + std::to_string(q5_goal));
+    std::vector<double> q_goal = q_start;
+    q_goal[4] = q5_goal;
+    const Mat4 T = fk(model, vec<6>(q_goal));
+    std::string script = "requests:\n  - tick: 5\n    id: 1\n    kind: move_linear\n    T_target:\n";
+    for (int r = 0; r < 4; ++r) script += "      - " + row(T, r) + "\n";
+    ScriptIo io(load_script(scratch().write("ur5e-singular-script.yaml", script)));
+    SimulatedArm arm(config.sim_initial_q_rad, config.sim_lag_time_constant_s);
+    SimulatedClock clock;
+    StopFlag stop;
+    DaemonOptions options;
+    options.max_ticks = 4000;
+    EXPECT_EQ(run_daemon(config, clock, io, arm, stop, options), 0);
+    const std::string reason = last_reason(io, 1);
+    std::printf("q5 to %g: %s\n", q5_goal, reason.c_str());
+    if (q5_goal < 0.0) {
+      EXPECT_EQ(reply_kinds(io, 1), (std::vector<ReplyKind>{ReplyKind::kAccepted, ReplyKind::kFailed})) << reason;
+      EXPECT_NE(reason.find("line refused before moving: singular at fraction"), std::string::npos) << reason;
+      for (size_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(io.last_command().q[i], config.sim_initial_q_rad[i]) << "the arm moved: joint " << i + 1;
+      }
+    } else {
+      EXPECT_EQ(reply_kinds(io, 1).back(), ReplyKind::kCompleted) << reason;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace helix::runtime

@@ -75,6 +75,7 @@ struct Options {
   std::vector<std::vector<double>> walls;
   // run-trajectory
   std::string trajectory_file;
+  double blend = 0.0;
   // state
   bool follow = false;
   long count = 0;
@@ -181,6 +182,12 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
       // The waypoints outlive every request this process sends (one).
       static helix::runtime::TrajectoryPayload points;
       helix::config::to_payload(helix::config::read_trajectory_csv(o.trajectory_file), points);
+      if (o.blend > 0.0 && (points.has_times || points.has_velocities)) {
+        throw helix::InputError(o.trajectory_file, 0, "--blend",
+                                "applies to untimed waypoints of positions only (this file has a " +
+                                    std::string(points.has_times ? "t" : "dq") + " column)");
+      }
+      points.blend_tolerance_rad = o.blend;
       r.trajectory = &points;
       break;
     }
@@ -394,6 +401,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run_trajectory->add_option("--speed", o.speed, "untimed: fraction of the speed, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
+  run_trajectory
+      ->add_option("--blend", o.blend,
+                   "untimed: pass interior waypoints within this many rad (each joint) instead of exactly, [0, 0.5]")
+      ->check(kFiniteNumber & CLI::Range(0.0, helix::runtime::kMaxBlendTolerance_rad));
 
   auto* stop = app.add_subcommand("stop", "decelerate to rest, then hold");
   auto* hold = app.add_subcommand("hold", "hold the current position");

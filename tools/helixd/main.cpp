@@ -155,6 +155,10 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
                  helix::dds::kRos2JointStatesTopic, config.ros2.joint_states_rate_hz, ros2.joint_names.front().c_str(),
                  ros2.joint_names.back().c_str(), ros2.frame_id.c_str());
   }
+  if (config.ros2.enabled && io.ros2_controller_state_writing()) {
+    std::fprintf(stderr, "helixd: ROS 2: /%s/controller_state at %g Hz\n", config.ros2.controller_name.c_str(),
+                 config.ros2.controller_state_rate_hz);
+  }
   const int status = run_daemon(config, clock, io, *backend, g_stop, options);
   bool log_failed = false;
   if (log) {
