@@ -19,11 +19,7 @@ Ros2ControllerState::Ros2ControllerState(DdsParticipant& participant, const Ros2
   if (!(settings.controller_state_rate_hz > 0.0)) {
     throw InputError("", 0, "ros2.controller_state_rate_hz", "must be positive");
   }
-  if (settings.joint_names.empty() || settings.joint_names.size() > static_cast<size_t>(runtime::kMaxJoints)) {
-    throw InputError("", 0, "ros.joint_names",
-                     "needs 1.." + std::to_string(runtime::kMaxJoints) + " names, got " +
-                         std::to_string(settings.joint_names.size()));
-  }
+  require_ros2_joint_names(settings);
   const size_t n = settings.joint_names.size();
   message_.header().frame_id(settings.frame_id);
   message_.joint_names(settings.joint_names);

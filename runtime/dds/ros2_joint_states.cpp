@@ -20,16 +20,20 @@ Ros2Settings ros2_settings(const config::DaemonConfig& config) {
   return settings;
 }
 
-Ros2JointStates::Ros2JointStates(DdsParticipant& participant, const Ros2Settings& settings)
-    : participant_(participant), decimator_(settings.joint_states_rate_hz) {
-  if (!(settings.joint_states_rate_hz > 0.0)) {
-    throw InputError("", 0, "ros2.joint_states_rate_hz", "must be positive");
-  }
+void require_ros2_joint_names(const Ros2Settings& settings) {
   if (settings.joint_names.empty() || settings.joint_names.size() > static_cast<size_t>(runtime::kMaxJoints)) {
     throw InputError("", 0, "ros.joint_names",
                      "needs 1.." + std::to_string(runtime::kMaxJoints) + " names, got " +
                          std::to_string(settings.joint_names.size()));
   }
+}
+
+Ros2JointStates::Ros2JointStates(DdsParticipant& participant, const Ros2Settings& settings)
+    : participant_(participant), decimator_(settings.joint_states_rate_hz) {
+  if (!(settings.joint_states_rate_hz > 0.0)) {
+    throw InputError("", 0, "ros2.joint_states_rate_hz", "must be positive");
+  }
+  require_ros2_joint_names(settings);
   message_.header().frame_id(settings.frame_id);
   message_.name(settings.joint_names);
   message_.position().resize(settings.joint_names.size());

@@ -34,6 +34,9 @@ struct Ros2Settings {
 // From helixd.yaml's ros2: block and the robot model's ros: names.
 Ros2Settings ros2_settings(const config::DaemonConfig& config);
 
+// Set-up of a ROS 2 publisher: throws InputError unless there are 1..kMaxJoints names.
+void require_ros2_joint_names(const Ros2Settings& settings);
+
 class Ros2JointStates {
  public:
   // Set-up: creates the writer; throws InputError. On a secure participant whose permissions

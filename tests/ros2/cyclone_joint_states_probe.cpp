@@ -14,6 +14,7 @@
 #include <string>
 
 #include "sensor_msgs/msg/JointState.h"
+#include "cyclone_ros2.hpp"
 
 namespace {
 
@@ -45,28 +46,14 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   std::signal(SIGINT, [](int) { g_stop = 1; });
-  setenv("CYCLONEDDS_URI", ("file://" + config).c_str(), 1);
-
-  const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
-  if (participant < 0) {
-    std::fprintf(stderr, "probe: dds_create_participant: %s\n", dds_strretcode(participant));
+  helix::testing::CycloneRos2Topic opened;
+  if (!helix::testing::open_ros2_topic("probe", domain, config, sensor_msgs_msg_JointState_desc, kRos2TypeName,
+                                       "rt/joint_states", opened)) {
     return 1;
   }
-  dds_topic_descriptor_t descriptor = sensor_msgs_msg_JointState_desc;
-  descriptor.m_typename = kRos2TypeName;
-  const dds_entity_t topic = dds_create_topic(participant, &descriptor, "rt/joint_states", nullptr, nullptr);
-  if (topic < 0) {
-    std::fprintf(stderr, "probe: dds_create_topic: %s\n", dds_strretcode(topic));
-    return 1;
-  }
-  // rmw_qos_profile_default; XCDR1 as rmw_cyclonedds asks for.
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  const dds_entity_t reader = dds_create_reader(participant, topic, qos, nullptr);
+  const dds_entity_t participant = opened.participant;
+  dds_qos_t* qos = helix::testing::ros2_default_qos();
+  const dds_entity_t reader = dds_create_reader(participant, opened.topic, qos, nullptr);
   dds_delete_qos(qos);
   if (reader < 0) {
     std::fprintf(stderr, "probe: dds_create_reader: %s\n", dds_strretcode(reader));

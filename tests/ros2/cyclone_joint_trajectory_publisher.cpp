@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "trajectory_msgs/msg/JointTrajectory.h"
+#include "cyclone_ros2.hpp"
 
 namespace {
 
@@ -59,28 +60,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  setenv("CYCLONEDDS_URI", ("file://" + config).c_str(), 1);
-
-  const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
-  if (participant < 0) {
-    std::fprintf(stderr, "publisher: dds_create_participant: %s\n", dds_strretcode(participant));
-    return 1;
-  }
-  dds_topic_descriptor_t descriptor = trajectory_msgs_msg_JointTrajectory_desc;
-  descriptor.m_typename = kRos2TypeName;
   const std::string topic_name = "rt/" + controller + "/joint_trajectory";
-  const dds_entity_t topic = dds_create_topic(participant, &descriptor, topic_name.c_str(), nullptr, nullptr);
-  if (topic < 0) {
-    std::fprintf(stderr, "publisher: dds_create_topic: %s\n", dds_strretcode(topic));
+  helix::testing::CycloneRos2Topic opened;
+  if (!helix::testing::open_ros2_topic("publisher", domain, config, trajectory_msgs_msg_JointTrajectory_desc,
+                                       kRos2TypeName, topic_name, opened)) {
     return 1;
   }
-  dds_qos_t* qos = dds_create_qos();  // rmw_qos_profile_default, XCDR1
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
-  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
-  const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
+  const dds_entity_t participant = opened.participant;
+  dds_qos_t* qos = helix::testing::ros2_default_qos();
+  const dds_entity_t writer = dds_create_writer(participant, opened.topic, qos, nullptr);
   dds_delete_qos(qos);
   if (writer < 0) {
     std::fprintf(stderr, "publisher: dds_create_writer: %s\n", dds_strretcode(writer));
