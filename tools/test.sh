@@ -29,10 +29,12 @@ case "$mode" in
       tools/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIX_SANITIZE_THREAD=ON \
       -DHELIX_BUILD_BENCHMARKS=OFF
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$sanitizers/tsan.supp"
-    # The DDS bridge and daemon-over-DDS tests, the loop (runtime_core_test), the controller
-    # and script tests with the logging thread (controller_test), the log files (log_file_test).
+    # Every test of the binaries built above: the DDS bridge and daemon-over-DDS tests, the loop
+    # (runtime_core_test), the controller with its off-loop planning worker and the script tests
+    # with the logging thread (controller_test), the log files (log_file_test). The tree holds
+    # the suite's other tests unbuilt (*_NOT_BUILT) and the package and README tests.
     ctest --test-dir build-tsan --output-on-failure -j2 --timeout 1800 \
-      -R '^(DdsControllerIo|DdsClient|DdsProfile|Conversions|PumpThread|DaemonWithDds|HelixdOverDds|Helixd|FixedRateLoop|SteadyClock|Script|AsyncCsvLog|CsvLog|RotatingLogFile|FullTmpfs|HelixdLog)\.'
+      -E '(_NOT_BUILT$|^install_|^readme_commands$|^FuzzCorpus\.)'
     ;;
   *)
     echo "usage: tools/test.sh [--sanitize|--tsan]" >&2

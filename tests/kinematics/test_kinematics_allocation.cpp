@@ -1,6 +1,8 @@
 // The kinematics core is called from the control loop: it must not touch the heap.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "allocation_counter.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
@@ -17,6 +19,11 @@ TEST(KinematicsAllocation, GuardCountsAllocations) {
   std::vector<double> v(16, 1.0);
   asm volatile("" : : "r"(v.data()) : "memory");  // keep the allocation from being elided
   EXPECT_GE(guard.count(), 1);
+  // malloc too (C libraries, and a sanitizer build's counting hook).
+  void* p = std::malloc(48);
+  asm volatile("" : : "r"(p) : "memory");
+  std::free(p);
+  EXPECT_GE(guard.count(), 2);
 }
 
 TEST(KinematicsAllocation, CoreAllocatesNothing) {

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -333,7 +334,9 @@ struct FloodClient {
   uint32_t rejected = 0;
   uint32_t rejected_busy = 0;             // "busy, request queue full (capacity 16)"
   uint32_t empty_reasons = 0;
-  std::vector<std::chrono::steady_clock::time_point> written_at;  // by index
+  // By index, steady-clock ns. Atomic: the reply reader reads it after the reply arrives,
+  // which DDS orders after the write, but through sockets no memory model sees.
+  std::vector<std::atomic<int64_t>> written_at_ns;
   std::vector<double> first_reply_delay_s;  // first reply's arrival - its write, in arrival order
   std::chrono::steady_clock::time_point last_write{};
   std::chrono::steady_clock::time_point last_first_reply{};
@@ -390,7 +393,7 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
     fc.sent.assign(kPerClient, SendStatus::kFailed);
     fc.first_replies.assign(kPerClient, 0);
     fc.later_replies.assign(kPerClient, 0);
-    fc.written_at.assign(kPerClient, {});
+    fc.written_at_ns = std::vector<std::atomic<int64_t>>(kPerClient);
     fc.first_reply_delay_s.reserve(kPerClient);
     ASSERT_TRUE(fc.client->wait_for_daemon(kDiscoveryTimeout));
   }
@@ -410,7 +413,8 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
       for (uint32_t i = 0; i < kPerClient; ++i) {
         MotionRequest& request = i % 8 == 7 ? bad : hold;
         request.id = fc.base + i + 1;
-        fc.written_at[i] = std::chrono::steady_clock::now();
+        fc.written_at_ns[i].store(std::chrono::steady_clock::now().time_since_epoch().count(),
+                                  std::memory_order_release);
         fc.sent[i] = fc.client->send(request);
         next += std::chrono::microseconds(100);
         std::this_thread::sleep_until(next);
@@ -439,7 +443,8 @@ TEST(HelixdOverDds, AFloodFromTwoClientsIsAnsweredAndTheLoopKeepsItsRate) {
             ++answered;
             fc.last_first_reply = std::chrono::steady_clock::now();
             fc.first_reply_delay_s.push_back(
-                Seconds(fc.last_first_reply - fc.written_at[index]).count());
+                1e-9 * static_cast<double>(fc.last_first_reply.time_since_epoch().count() -
+                                           fc.written_at_ns[index].load(std::memory_order_acquire)));
           }
           if (reply.kind == ReplyKind::kAccepted) {
             ++fc.accepted;

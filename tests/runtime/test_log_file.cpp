@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "child_process.hpp"
 #include "helix/input_error.hpp"
 #include "script/async_csv_log.hpp"
 #include "script/csv_log.hpp"
@@ -288,11 +289,13 @@ TEST(HelixdLog, SteadyClockWriteFailureIsCountedPrintedAndExitsNonZero) {
 TEST(HelixdLog, SteadyClockLogRotatesAndEndsInAWholeRowAfterSigkill) {
   const std::string log = temp_path("kill.csv");
   const std::string out = temp_path("kill.out");
-  // 0.02 MB (about 100 rows a file): rotates several times a second at 1 kHz.
-  const std::string command = "timeout -s KILL 2 " + kBin + "/helixd --config " + steady_config(173) + " --log " + log +
-                              " --log-max-mb 0.02 > " + out + " 2>&1";
-  const int raw = std::system(command.c_str());
-  EXPECT_FALSE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << read_file(out);  // killed, not a clean stop
+  // 0.02 MB (about 100 rows a file): rotates several times a second at 1 kHz. Killed 1.5 s
+  // after the loop starts, as a crash would end it.
+  helix::testing::ChildProcess helixd({kBin + "/helixd", "--config", steady_config(173), "--log", log, "--log-max-mb", "0.02"},
+                               out);
+  ASSERT_TRUE(helixd.wait_for_log("helixd: running", std::chrono::seconds(60))) << helixd.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  helixd.kill_hard();
   for (const std::string& file : {log, log + ".1"}) {
     const std::string rows = read_file(file);
     EXPECT_EQ(rows.rfind("tick,time_s,state,request,q1,", 0), 0u) << file;

@@ -3,11 +3,16 @@
 // allocations per tick after warm-up (with the logging thread's hand-off too).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "allocation_counter.hpp"
+#include "child_process.hpp"
 #include "controller/controller.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "runtime_test_support.hpp"
@@ -230,16 +235,19 @@ TEST(Helixd, SteadyClockRunWritesItsLogFromTheLoggingThread) {
   text.replace(text.find("topic_prefix: helix"), 19, "topic_prefix: t171log");
   std::ofstream(config_file) << text;
   const std::string log = temp_path("steady.csv");
-  const std::string command = "timeout --preserve-status -s INT 2 " + std::string(HELIX_BIN_DIR) + "/helixd --config " + config_file +
-                              " --log " + log + " > " + temp_path("helixd.out") + " 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string out = read_file(temp_path("helixd.out"));
-  ASSERT_TRUE(WIFEXITED(status)) << out;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  helix::testing::ChildProcess helixd({std::string(HELIX_BIN_DIR) + "/helixd", "--config", config_file, "--log", log},
+                               temp_path("helixd.out"));
+  ASSERT_TRUE(helixd.wait_for_log("helixd: running", std::chrono::seconds(60))) << helixd.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  helixd.signal(SIGINT);
+  const std::optional<int> status = helixd.wait_exit(std::chrono::seconds(20));
+  const std::string out = helixd.log();
+  ASSERT_TRUE(status.has_value()) << out;
+  EXPECT_EQ(*status, 0) << out;
   EXPECT_NE(out.find("rows dropped (logging queue full)"), std::string::npos) << out;
   const std::string a = read_file(log);
   EXPECT_EQ(a.rfind("tick,time_s,state,request,q1,", 0), 0u);
-  // About 2 s at 1 kHz (start-up and the DDS participant take some of it): rows 0, 1, 2, ...
+  // About 1.5 s at 1 kHz after the loop started: rows 0, 1, 2, ...
   const size_t rows = static_cast<size_t>(std::count(a.begin(), a.end(), '\n')) - 1;
   EXPECT_GT(rows, 500u) << out;
   EXPECT_NE(a.find("\n0,0.000000,idle,0,"), std::string::npos);

@@ -4,12 +4,6 @@
 #include <cstdlib>
 #include <new>
 
-// glibc's real allocator entry points: our malloc forwards to them.
-extern "C" void* __libc_malloc(size_t size);
-extern "C" void* __libc_calloc(size_t n, size_t size);
-extern "C" void* __libc_realloc(void* p, size_t size);
-extern "C" void __libc_free(void* p);
-
 namespace {
 // Trivial thread-locals in the executable: initial-exec TLS, so touching them from inside
 // malloc cannot itself allocate.
@@ -20,6 +14,38 @@ inline void note_allocation() {
   if (t_counting) ++t_count;
 }
 
+}  // namespace
+
+// A sanitizer's allocator must serve every allocation, since its redzones and shadow memory
+// are how it finds heap errors, and its runtime frees what its interceptors allocated: under
+// AddressSanitizer or ThreadSanitizer nothing is replaced and the sanitizer's allocation hook
+// counts instead. Elsewhere malloc and operator new are replaced and forward to glibc.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define HELIX_SANITIZER_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define HELIX_SANITIZER_ALLOCATOR 1
+#endif
+#endif
+
+#ifdef HELIX_SANITIZER_ALLOCATOR
+// sanitizer/allocator_interface.h, which GCC does not install; libasan and libtsan export it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void on_sanitizer_malloc(const volatile void*, size_t) { note_allocation(); }
+void on_sanitizer_free(const volatile void*) {}
+// Installed before main, before any test counts.
+const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_sanitizer_malloc, on_sanitizer_free);
+}  // namespace
+#else
+// glibc's real allocator entry points: our malloc forwards to them.
+extern "C" void* __libc_malloc(size_t size);
+extern "C" void* __libc_calloc(size_t n, size_t size);
+extern "C" void* __libc_realloc(void* p, size_t size);
+extern "C" void __libc_free(void* p);
+
+namespace {
 void* checked_new(size_t size) {
   note_allocation();
   void* p = __libc_malloc(size == 0 ? 1 : size);
@@ -70,6 +96,8 @@ void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete(void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
+
+#endif  // HELIX_SANITIZER_ALLOCATOR
 
 namespace helix::testing {
 

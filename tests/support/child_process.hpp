@@ -90,6 +90,18 @@ class ChildProcess {
     return exit_code_;
   }
 
+  // True once the log holds `text` within `timeout`; false if the child ends first or it
+  // does not appear (start-up under a sanitizer or on a loaded machine takes seconds, so tests
+  // wait for a line instead of sleeping a fixed time).
+  bool wait_for_log(const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (log().find(text) == std::string::npos) {
+      if (!running() || std::chrono::steady_clock::now() > deadline) return log().find(text) != std::string::npos;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+  }
+
   void signal(int number) const {
     if (pid_ > 0) kill(pid_, number);
   }
