@@ -13,6 +13,7 @@
 #include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
 namespace {
@@ -28,8 +29,7 @@ const Traj& traj() {
   static const Traj t = [] {
     const ArmModel<7> model =
         make_arm_model<7>(config::load_robot_model(HELIX_SOURCE_DIR "/config/panda-fci.yaml"), "flange");
-    const PlanningLimits<7> p = planning_limits(model);
-    return Traj{model, {p.v_max_rad_s, *p.a_max_rad_s2, *p.j_max_rad_s3}};
+    return Traj{model, generator_limits(model, "panda-fci.yaml")};
   }();
   return t;
 }

@@ -1,5 +1,5 @@
 // libFuzzer target: raw bytes decoded field by field into a runtime::MotionRequest (any kind,
-// IK method, count, NaN or infinity the wire can carry; execute_trajectory's waypoints), then the controller's validation for the
+// IK method, count, NaN or infinity the wire can carry; execute_trajectory's waypoints and blend tolerance), then the controller's validation for the
 // Panda with the chapter 3 tool. It must return, with a NUL-terminated reason when it refuses.
 #include <cstdint>
 #include <cstring>
@@ -70,6 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (double& v : points.dq[k]) v = in.next<double>();
       for (double& a : points.ddq[k]) a = in.next<double>();
     }
+    points.blend_tolerance_rad = in.next<double>();
     r.trajectory = &points;
   }
   Reason reason;

@@ -1,8 +1,11 @@
 // libFuzzer target: the trajectory file of helixctl run-trajectory (runtime/config/
 // trajectory_csv), and what the daemon does with a file that reads: its waypoints planned on
-// the Panda's FCI limits from the ready pose and, when that succeeds, checked at 1 kHz. Every
+// the Panda's FCI limits from the ready pose and, when that succeeds, checked at 1 kHz; an
+// untimed file of positions is also planned with a blend tolerance (run-trajectory --blend)
+// taken from the input's last byte, 0.001 to 0.5 rad. Every
 // input is either an InputError or a status; anything else (another exception, a crash, a
 // sanitizer report, a hang, unbounded memory) is a finding.
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -11,7 +14,9 @@
 #include "fuzz_input_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
+#include "helix/planners/trajectory_blend.hpp"
 
 namespace {
 
@@ -25,9 +30,8 @@ const Arm& arm() {
   static const Arm a = [] {
     const helix::ArmModel<7> model =
         helix::make_arm_model<7>(helix::config::load_robot_model(HELIX_SOURCE_DIR "/config/panda-fci.yaml"));
-    const helix::PlanningLimits<7> plan = helix::planning_limits(model);
     Arm a;
-    a.limits = {plan.v_max_rad_s, *plan.a_max_rad_s2, *plan.j_max_rad_s3};
+    a.limits = helix::generator_limits(model, "panda-fci.yaml");
     a.q_min = model.q_min_rad;
     a.q_max = model.q_max_rad;
     a.start.q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
@@ -51,6 +55,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double dt = trajectory->duration() > 60.0 ? trajectory->duration() / 60000.0 : 0.001;
     (void)trajectory->check(a.limits, a.q_min, a.q_max, dt);
     (void)trajectory->at(0.5 * trajectory->duration());
+    if (!csv.timed && !csv.has_velocities && size > 0) {
+      static const auto waypoints = std::make_unique<std::array<helix::JointWaypoint<7>, 256>>();
+      const int count = trajectory->size();
+      for (int k = 0; k < count; ++k) (*waypoints)[static_cast<size_t>(k)] = trajectory->waypoint(k);
+      static const auto blended = std::make_unique<helix::JointTrajectory<7>>();
+      const double tolerance = 0.001 + (0.5 - 0.001) * data[size - 1] / 255.0;
+      helix::BlendReport report;
+      if (helix::plan_blended(waypoints->data(), count, tolerance, a.start, a.limits, a.q_min, a.q_max, dt, *blended,
+                              report).ok()) {
+        (void)blended->check(a.limits, a.q_min, a.q_max, dt);
+      }
+    }
   } catch (const helix::InputError&) {
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "config/robot_model_loader.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
 namespace helix {
@@ -110,8 +111,7 @@ TEST(FrankaSignalCheck, ANonFiniteCommandIsAViolation) {
 TEST(FrankaSignalCheck, TheGeneratorsMotionsPass) {
   for (const char* file : {"panda-fci.yaml", "fr3.yaml"}) {
     const ArmModel<7> model = make_arm_model<7>(config::load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/" + file));
-    const PlanningLimits<7> plan = planning_limits(model);
-    OtgLimits<7> l{plan.v_max_rad_s, *plan.a_max_rad_s2, *plan.j_max_rad_s3};
+    OtgLimits<7> l = generator_limits(model, file);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int n = 0; n < 200; ++n) {

@@ -6,6 +6,7 @@
 // HELIX_OTG_PROBLEMS (default 200000) sets the random problem count; HELIX_OTG_SAMPLE_EVERY
 // (default 400) which of them are also sampled every 0.1 ms through at() (1: all; each sampled
 // problem costs about as much as a hundred that are not).
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -34,11 +35,8 @@ struct Profile {
 
 Profile load_profile(const std::string& file) {
   const ArmModel<7> model = make_arm_model<7>(config::load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/" + file));
-  const PlanningLimits<7> plan = planning_limits(model);
   Profile p;
-  p.limits.v_max = plan.v_max_rad_s;
-  p.limits.a_max = *plan.a_max_rad_s2;
-  p.limits.j_max = *plan.j_max_rad_s3;
+  p.limits = generator_limits(model, file);
   p.q_min = model.q_min_rad;
   p.q_max = model.q_max_rad;
   return p;

@@ -4,6 +4,7 @@
 // says, untimed ones timed through every waypoint with no Franka violation, bad input,
 // allocation; untimed ones blended: every waypoint passed within the tolerance on the command
 // ticks, faster than through every waypoint exactly.
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -33,11 +34,8 @@ struct Profile {
 Profile panda_fci() {
   const ArmModel<7> model =
       make_arm_model<7>(config::load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/panda-fci.yaml"));
-  const PlanningLimits<7> plan = planning_limits(model);
   Profile p;
-  p.limits.v_max = plan.v_max_rad_s;
-  p.limits.a_max = *plan.a_max_rad_s2;
-  p.limits.j_max = *plan.j_max_rad_s3;
+  p.limits = generator_limits(model, "panda-fci.yaml");
   p.q_min = model.q_min_rad;
   p.q_max = model.q_max_rad;
   return p;

@@ -11,6 +11,7 @@
 
 #include "controller/trajectory_payload.hpp"
 #include "helix/planners/franka_signal_check.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 #include "runtime_test_support.hpp"
 #include "script/script.hpp"
@@ -74,8 +75,7 @@ std::shared_ptr<TrajectoryPayload> payload_of(const Waypoints& points) {
 // The generator's limits as the model publishes them less libfranka's margins (what the test
 // judges against; the controller plans a hair inside them).
 OtgLimits<7> model_limits(const config::DaemonConfig& c) {
-  const PlanningLimits<7> p = planning_limits(make_arm_model<7>(c.robot, c.tool));
-  return {p.v_max_rad_s, *p.a_max_rad_s2, *p.j_max_rad_s3};
+  return generator_limits(make_arm_model<7>(c.robot, c.tool), "the daemon's model");
 }
 
 // Largest backward-difference velocity, acceleration and jerk of the interpolation sampled

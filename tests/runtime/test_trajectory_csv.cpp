@@ -9,6 +9,7 @@
 
 #include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "temp_file.hpp"
 
 namespace helix::config {
@@ -118,10 +119,9 @@ TEST(TrajectoryCsv, BadInputNamesLineAndColumn) {
 // From the file to a planned, checked trajectory on the Panda: a refusal's segment names the
 // file's line.
 TEST(TrajectoryCsv, ToWaypointsPlannedAndChecked) {
-  const ArmModel<7> model =
-      make_arm_model<7>(load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/panda-fci.yaml"));
-  const PlanningLimits<7> plan = planning_limits(model);
-  const OtgLimits<7> limits{plan.v_max_rad_s, *plan.a_max_rad_s2, *plan.j_max_rad_s3};
+  const std::string file = std::string(HELIX_SOURCE_DIR) + "/config/panda-fci.yaml";
+  const ArmModel<7> model = make_arm_model<7>(load_robot_model(file));
+  const OtgLimits<7> limits = generator_limits(model, file);
   OtgState<7> start;
   start.q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
   auto tr = std::make_unique<JointTrajectory<7>>();

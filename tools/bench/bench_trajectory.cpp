@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "config/robot_model_loader.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 #include "helix/planners/linear_path.hpp"
 
@@ -34,8 +35,7 @@ const Setup& setup() {
     Setup s;
     const helix::ArmModel<7> model =
         helix::make_arm_model<7>(helix::config::load_robot_model(HELIX_SOURCE_DIR "/config/panda-fci.yaml"));
-    const helix::PlanningLimits<7> plan = helix::planning_limits(model);
-    s.limits = {plan.v_max_rad_s, *plan.a_max_rad_s2, *plan.j_max_rad_s3};
+    s.limits = helix::generator_limits(model, "panda-fci.yaml");
     s.q_min = model.q_min_rad;
     s.q_max = model.q_max_rad;
     s.start.q = 0.5 * (s.q_min + s.q_max);

@@ -10,6 +10,7 @@
 #include "cli_common.hpp"
 #include "common/cli_exit.hpp"
 #include "helix/planners/franka_signal_check.hpp"
+#include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 #include "traj_csv.hpp"
 
@@ -31,18 +32,6 @@ struct TrajOptions {
 struct Refused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// The model's limits less its margins: what the planners stay inside.
-template <int N>
-OtgLimits<N> generator_limits(const ArmModel<N>& model, const std::string& source) {
-  const PlanningLimits<N> p = planning_limits(model);
-  if (!p.a_max_rad_s2 || !p.j_max_rad_s3) {
-    throw InputError(source, 0, "joints",
-                     "the model gives no acceleration and jerk limits (acceleration_limit_rad_s2 and "
-                     "jerk_limit_rad_s3 per joint, or joint_defaults)");
-  }
-  return {p.v_max_rad_s, *p.a_max_rad_s2, *p.j_max_rad_s3};
-}
 
 template <int N>
 JointVector<N> to_vector(const std::vector<double>& v) {
