@@ -99,6 +99,8 @@ class DdsControllerIo final : public runtime::ControllerIo {
   uint64_t ros2_controller_state_written() const {
     return ros2_controller_state_ ? ros2_controller_state_->written() : 0;
   }
+  // Whether rt/<controller>/joint_trajectory is read (ROS 2 on and, under DDS Security, permitted).
+  bool ros2_joint_trajectory_reading() const { return ros2_joint_trajectory_ && ros2_joint_trajectory_->reading(); }
 
  private:
   template <typename T, size_t N>

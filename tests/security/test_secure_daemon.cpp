@@ -270,6 +270,12 @@ TEST(SecureHelixd, TheOperatorMovesTheArmTheObserverOnlyWatches) {
   ChildProcess& daemon = arm.start_daemon();
   ASSERT_TRUE(wait_for_daemon(arm, daemon)) << daemon.log();
   EXPECT_NE(daemon.log().find("helixd: running"), std::string::npos) << daemon.log();
+  // The keystore grants helix's own topics only: helixd says that each ROS 2 topic is idle.
+  for (const char* idle : {"grant no rt/joint_states: not written",
+                           "grant no rt/joint_trajectory_controller/controller_state: not written",
+                           "grant no rt/joint_trajectory_controller/joint_trajectory: not read"}) {
+    EXPECT_NE(daemon.log().find(idle), std::string::npos) << idle << "\n" << daemon.log();
+  }
 
   CommandResult r = run_command(arm.ctl("op", kTargetArguments));
   ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();

@@ -98,6 +98,35 @@ int run_sim_time(const helix::config::DaemonConfig& config, const std::string& s
   return status;
 }
 
+#ifdef HELIX_HAVE_DDS
+// One line a ROS 2 topic: what it carries, or why it is idle. Under DDS Security the keystore's
+// permissions grant helix's own topics only, so the rt/ topics are neither written nor read.
+void print_ros2_topics(const helix::config::DaemonConfig& config, const helix::dds::Ros2Settings& ros2,
+                       const helix::dds::DdsControllerIo& io) {
+  constexpr const char* kNoGrant = "DDS Security's permissions grant no";
+  if (io.ros2_joint_states_writing()) {
+    std::fprintf(stderr, "helixd: ROS 2: /joint_states (%s) at %g Hz, joints %s..%s, frame %s\n",
+                 helix::dds::kRos2JointStatesTopic, config.ros2.joint_states_rate_hz, ros2.joint_names.front().c_str(),
+                 ros2.joint_names.back().c_str(), ros2.frame_id.c_str());
+  } else {
+    std::fprintf(stderr, "helixd: ROS 2: %s %s: not written\n", kNoGrant, helix::dds::kRos2JointStatesTopic);
+  }
+  const std::string state_topic = helix::dds::ros2_controller_state_topic(config.ros2.controller_name);
+  if (io.ros2_controller_state_writing()) {
+    std::fprintf(stderr, "helixd: ROS 2: /%s/controller_state at %g Hz\n", config.ros2.controller_name.c_str(),
+                 config.ros2.controller_state_rate_hz);
+  } else {
+    std::fprintf(stderr, "helixd: ROS 2: %s %s: not written\n", kNoGrant, state_topic.c_str());
+  }
+  const std::string trajectory_topic = helix::dds::ros2_joint_trajectory_topic(config.ros2.controller_name);
+  if (io.ros2_joint_trajectory_reading()) {
+    std::fprintf(stderr, "helixd: ROS 2: /%s/joint_trajectory read\n", config.ros2.controller_name.c_str());
+  } else {
+    std::fprintf(stderr, "helixd: ROS 2: %s %s: not read\n", kNoGrant, trajectory_topic.c_str());
+  }
+}
+#endif
+
 int run_real_time(const helix::config::DaemonConfig& config, const std::string& log_file, uint64_t log_max_bytes) {
   using namespace helix::runtime;
 #ifdef HELIX_HAVE_DDS
@@ -147,18 +176,7 @@ int run_real_time(const helix::config::DaemonConfig& config, const std::string& 
   std::fprintf(stderr, "helixd: running at %g Hz, backend %s, DDS domain %d%s, topics %s/...\n", config.rate_hz,
                config.backend == helix::config::BackendKind::kSimulated ? "simulated" : "external",
                settings.domain_id, domain_from_ros ? " (ROS_DOMAIN_ID)" : "", settings.topic_prefix.c_str());
-  if (config.ros2.enabled && !io.ros2_joint_states_writing()) {
-    std::fprintf(stderr, "helixd: ROS 2: DDS Security's permissions grant no %s: not written\n",
-                 helix::dds::kRos2JointStatesTopic);
-  } else if (config.ros2.enabled) {
-    std::fprintf(stderr, "helixd: ROS 2: /joint_states (%s) at %g Hz, joints %s..%s, frame %s\n",
-                 helix::dds::kRos2JointStatesTopic, config.ros2.joint_states_rate_hz, ros2.joint_names.front().c_str(),
-                 ros2.joint_names.back().c_str(), ros2.frame_id.c_str());
-  }
-  if (config.ros2.enabled && io.ros2_controller_state_writing()) {
-    std::fprintf(stderr, "helixd: ROS 2: /%s/controller_state at %g Hz\n", config.ros2.controller_name.c_str(),
-                 config.ros2.controller_state_rate_hz);
-  }
+  if (config.ros2.enabled) print_ros2_topics(config, ros2, io);
   const int status = run_daemon(config, clock, io, *backend, g_stop, options);
   bool log_failed = false;
   if (log) {
