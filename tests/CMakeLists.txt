@@ -20,15 +20,17 @@ if(NOT EXISTS "${HELIX_FIXTURES_DIR}/README.md")
 endif()
 
 # helix_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, its tests registered with CTest.
+# helix_add_test(NAME SOURCES ... LIBS ... [PROPERTIES KEY VALUE ...]): one GoogleTest binary,
+# each of its tests a CTest test (with the given test properties as well).
 function(helix_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} helix_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HELIX_FIXTURES_DIR="${HELIX_FIXTURES_DIR}"
     HELIX_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${T_PROPERTIES})
 endfunction()
 
 foreach(area kinematics io planners calibration runtime tools security install ros2)

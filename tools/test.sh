@@ -4,7 +4,9 @@
 #   tools/test.sh --sanitize   build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite
 #   tools/test.sh --tsan       build-tsan/, ThreadSanitizer, the DDS bridge, loop and logging tests
 # Sanitizer builds leave the benchmarks out (they time code, which instrumented code cannot
-# show) and build with debug information so every report has file:line stacks.
+# show) and build with debug information so every report has file:line stacks. The ASan tree
+# builds at -O1 -g1 (ASan's recommended level; line tables are all a stack needs): its
+# controller files take several CPU-minutes and 6.5 GB each at -O2 -g on a 2-core machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-}"
@@ -16,7 +18,7 @@ case "$mode" in
     ;;
   --sanitize)
     HELIX_BUILD_DIR=build-asan tools/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DHELIX_SANITIZE=ON -DHELIX_BUILD_BENCHMARKS=OFF
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DHELIX_SANITIZE=ON -DHELIX_BUILD_BENCHMARKS=OFF
     # halt_on_error: the first finding fails its test; detect_leaks: every test binary exits
     # through its destructors, so a leak is ours (Fast DDS internals are suppressed by name).
     export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1"

@@ -105,5 +105,10 @@ add_library(helix::dds ALIAS helix_dds)
 target_include_directories(helix_dds PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/helix/runtime>)
 target_link_libraries(helix_dds PUBLIC helix_dds_types helix_ros2_types helix::config helix::security Boost::headers Threads::Threads)
+if(HELIX_SANITIZE)
+  # Fast DDS's own sized-delete mismatch, turned off in the executables that link it (the file
+  # says why).
+  target_sources(helix_dds INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/fast_dds_asan_options.cpp>)
+endif()
 target_compile_definitions(helix_dds PUBLIC
   HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")

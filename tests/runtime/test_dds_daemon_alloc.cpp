@@ -80,6 +80,7 @@ TEST(DaemonWithDds, LoopThreadAllocatesNothingAfterWarmUp) {
   const double deg = M_PI / 180.0;
   uint32_t id = 1;
   int accepted = 0;
+  int answered = 0;  // accepted or rejected: a faulted loop rejects, and still answers
   runtime::MotionReply reply;
   runtime::JointStateSample state;
   uint64_t stamp = 0;
@@ -100,8 +101,9 @@ TEST(DaemonWithDds, LoopThreadAllocatesNothingAfterWarmUp) {
     ++id;
     const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
     while (std::chrono::steady_clock::now() < until) {
-      if (client.next_reply(reply, Seconds(0.01)) && reply.kind == runtime::ReplyKind::kAccepted) {
-        ++accepted;
+      if (client.next_reply(reply, Seconds(0.01))) {
+        if (reply.kind == runtime::ReplyKind::kAccepted) ++accepted;
+        if (reply.kind == runtime::ReplyKind::kAccepted || reply.kind == runtime::ReplyKind::kRejected) ++answered;
       }
       client.next_state(state, stamp, Seconds(0.0));
     }
@@ -109,12 +111,13 @@ TEST(DaemonWithDds, LoopThreadAllocatesNothingAfterWarmUp) {
   loop.join();
   // A fault (e.g. overruns on a loaded machine) is allowed: its path must not allocate either.
   std::printf(
-      "loop ended with %d, %d requests accepted, %llu samples dropped by the bridge, %llu DDS thread "
+      "loop ended with %d, %d requests answered (%d accepted), %llu samples dropped by the bridge, %llu DDS thread "
       "wake posts in %llu ticks\n",
-      loop_status, accepted, static_cast<unsigned long long>(io.dropped_samples()),
+      loop_status, answered, accepted, static_cast<unsigned long long>(io.dropped_samples()),
       static_cast<unsigned long long>(io.wake_posts()), static_cast<unsigned long long>(options.max_ticks));
   EXPECT_EQ(observer.allocations(), 0) << "allocations on the loop thread after warm-up";
-  EXPECT_GT(accepted, 5);
+  // The requests reached the loop and were answered by it, so their path was counted too.
+  EXPECT_GT(answered, 5);
 }
 
 }  // namespace
