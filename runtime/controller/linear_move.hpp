@@ -31,8 +31,8 @@
 #include <vector>
 
 #include "controller/controller_io.hpp"
-#include "controller/jerk_brake.hpp"
 #include "controller/motion.hpp"
+#include "controller/planned_start.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
@@ -248,31 +248,19 @@ class LinearMove {
   }
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {
-    if (ticks_ == 0) brake_.plan(t.state, t.otg);
-    ++ticks_;
-    if (!running_) {
-      if (!submitted_ && !planning_.busy()) {
-        planning_.set_problem(model_, brake_.end_q(), T_goal_, limits_, speed_scale_, t.otg, t.limits.q_min_rad,
-                              t.limits.q_max_rad, t.dt);
-        submitted_ = io_.run_off_loop(planning_);
-      }
-      if (submitted_ && !planning_.busy()) {
-        const LinearPlanResult& r = planning_.result();
-        if (!r.ok()) {
-          describe(r, why);
-          return MotionStatus::kFailed;
-        }
-        if (static_cast<double>(ticks_ - 1) * t.dt >= brake_.duration_s()) {
-          running_ = true;
-          start_tick_ = ticks_ - 1;
-        }
-      }
-      if (!running_) {
-        q_next = brake_.q_at(static_cast<double>(ticks_) * t.dt);
-        return MotionStatus::kRunning;
-      }
+    const StartStep start = start_.step(
+        t, planning_, io_,
+        [&](const JointVector<N>& rest_q) {
+          planning_.set_problem(model_, rest_q, T_goal_, limits_, speed_scale_, t.otg, t.limits.q_min_rad,
+                                t.limits.q_max_rad, t.dt);
+        },
+        [&] { return planning_.result().ok(); }, q_next);
+    if (start == StartStep::kBraking) return MotionStatus::kRunning;
+    if (start == StartStep::kRefused) {
+      describe(planning_.result(), why);
+      return MotionStatus::kFailed;
     }
-    const size_t m = static_cast<size_t>(ticks_ - start_tick_);
+    const size_t m = static_cast<size_t>(start_.moving_ticks());
     if (!track(t.q_meas, planning_.path().s_at(static_cast<double>(m) * t.dt).s, why)) return MotionStatus::kFailed;
     if (m >= planning_.ticks()) {
       q_next = planning_.q(planning_.ticks());
@@ -287,7 +275,7 @@ class LinearMove {
   }
 
   double distance_to_go(const JointVector<N>& q_meas, const JointVector<N>& dq_cmd) const {
-    if (!running_) return dq_cmd.norm();
+    if (!start_.started()) return dq_cmd.norm();
     return (fk(model_, q_meas).template topRightCorner<3, 1>() - T_goal_.topRightCorner<3, 1>()).norm();
   }
 
@@ -329,11 +317,7 @@ class LinearMove {
   LinearPlanning<N>& planning_;
   ControllerIo& io_;
   Mat4 T_goal_ = Mat4::Identity();
-  JerkBrake<N> brake_;
-  int64_t ticks_ = 0;
-  int64_t start_tick_ = 0;
-  bool submitted_ = false;
-  bool running_ = false;
+  PlannedStart<N> start_;
   double max_line_m_ = 0.0;
   double max_rotation_rad_ = 0.0;
 };

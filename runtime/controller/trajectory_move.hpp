@@ -26,9 +26,9 @@
 #include <cstdio>
 
 #include "controller/controller_io.hpp"
-#include "controller/jerk_brake.hpp"
 #include "controller/joint_move.hpp"
 #include "controller/motion.hpp"
+#include "controller/planned_start.hpp"
 #include "controller/request_validation.hpp"
 #include "controller/trajectory_payload.hpp"
 #include "helix/planners/joint_trajectory.hpp"
@@ -144,39 +144,33 @@ class TrajectoryMove {
       : points_(points), speed_scale_(speed_scale), planning_(planning), io_(io) {}
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {
-    if (ticks_ == 0) brake_.plan(t.state, t.otg);
-    ++ticks_;
-    if (!running_) {
-      if (!submitted_ && !planning_.busy()) {
-        OtgState<N> rest;
-        rest.q = brake_.end_q();
-        rest.dq.setZero();
-        rest.ddq.setZero();
-        // An untimed trajectory is timed with the speed scale (joint_move.hpp); a timed one
-        // keeps the times it was given and is checked against the full limits.
-        const OtgLimits<N> limits = points_.has_times ? t.otg : scaled_in_time(t.otg, speed_scale_);
-        planning_.set_problem(points_, rest, limits, t.limits.q_min_rad, t.limits.q_max_rad, t.dt);
-        submitted_ = io_.run_off_loop(planning_);
-      }
-      if (submitted_ && !planning_.busy()) {
-        if (!planning_.result().ok()) {
-          describe_refusal(planning_.result(), points_.point_count, why);
-          return MotionStatus::kFailed;
-        }
-        // The plan starts from the brake's rest: it begins once the previous command is there.
-        if (static_cast<double>(ticks_ - 1) * t.dt >= brake_.duration_s()) {
-          planning_.promote();
-          running_ = true;
-          start_tick_ = ticks_ - 1;
-        }
-      }
-      if (!running_) {
-        q_next = brake_.q_at(static_cast<double>(ticks_) * t.dt);
+    const StartStep start = start_.step(
+        t, planning_, io_,
+        [&](const JointVector<N>& rest_q) {
+          OtgState<N> rest;
+          rest.q = rest_q;
+          rest.dq.setZero();
+          rest.ddq.setZero();
+          // An untimed trajectory is timed with the speed scale (joint_move.hpp); a timed one
+          // keeps the times it was given and is checked against the full limits.
+          const OtgLimits<N> limits = points_.has_times ? t.otg : scaled_in_time(t.otg, speed_scale_);
+          planning_.set_problem(points_, rest, limits, t.limits.q_min_rad, t.limits.q_max_rad, t.dt);
+        },
+        [&] { return planning_.result().ok(); }, q_next);
+    switch (start) {
+      case StartStep::kBraking:
         return MotionStatus::kRunning;
-      }
+      case StartStep::kRefused:
+        describe_refusal(planning_.result(), points_.point_count, why);
+        return MotionStatus::kFailed;
+      case StartStep::kStarted:
+        planning_.promote();  // the plan becomes the executing buffer only once it is followed
+        break;
+      case StartStep::kMoving:
+        break;
     }
     const auto& tr = planning_.executing();
-    const double time_s = static_cast<double>(ticks_ - start_tick_) * t.dt;
+    const double time_s = static_cast<double>(start_.moving_ticks()) * t.dt;
     if (time_s >= tr.duration()) {
       q_next = tr.at(tr.duration()).q;
       const BlendReport& blend = planning_.blend_report();
@@ -194,7 +188,7 @@ class TrajectoryMove {
   }
 
   double distance_to_go(const JointVector<N>& q_meas, const JointVector<N>& dq_cmd) const {
-    if (!running_) return dq_cmd.norm();
+    if (!start_.started()) return dq_cmd.norm();
     const auto& tr = planning_.executing();
     return (tr.at(tr.duration()).q - q_meas).norm();
   }
@@ -204,11 +198,7 @@ class TrajectoryMove {
   double speed_scale_;
   TrajectoryPlanning<N>& planning_;
   ControllerIo& io_;
-  JerkBrake<N> brake_;
-  int64_t ticks_ = 0;
-  int64_t start_tick_ = 0;  // the tick before the first one on the trajectory
-  bool submitted_ = false;
-  bool running_ = false;
+  PlannedStart<N> start_;
 };
 
 }  // namespace helix::runtime

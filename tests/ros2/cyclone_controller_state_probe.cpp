@@ -11,7 +11,6 @@
 // until --seconds have passed or SIGTERM; exit 0 if it received a sample, 1 if none, 2 bad usage.
 #include <dds/dds.h>
 
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,8 +19,6 @@
 #include "cyclone_ros2.hpp"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
 
 constexpr const char* kRos2TypeName = "control_msgs::msg::dds_::JointTrajectoryControllerState_";
 
@@ -34,76 +31,33 @@ void print_values(const Sequence& values) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int domain = -1;
-  double seconds = 0.0;
-  std::string config, controller;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--domain") {
-      domain = std::atoi(argv[i + 1]);
-    } else if (key == "--seconds") {
-      seconds = std::atof(argv[i + 1]);
-    } else if (key == "--config") {
-      config = argv[i + 1];
-    } else if (key == "--controller") {
-      controller = argv[i + 1];
-    }
-  }
-  if (domain < 0 || seconds <= 0.0 || config.empty() || controller.empty() || argc != 9) {
-    std::fprintf(stderr, "usage: %s --domain D --seconds S --config CYCLONE.xml --controller C\n", argv[0]);
-    return 2;
-  }
+  helix::testing::ProbeArguments args;
+  if (!helix::testing::parse_probe_arguments(argc, argv, /*with_controller=*/true, args)) return 2;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
-  std::signal(SIGINT, [](int) { g_stop = 1; });
-  const std::string topic_name = "rt/" + controller + "/controller_state";
+  helix::testing::install_stop_signals();
+  const std::string topic_name = "rt/" + args.controller + "/controller_state";
   helix::testing::CycloneRos2Topic opened;
-  if (!helix::testing::open_ros2_topic("probe", domain, config, control_msgs_msg_JointTrajectoryControllerState_desc,
-                                       kRos2TypeName, topic_name, opened)) {
+  if (!helix::testing::open_ros2_topic("probe", args.domain, args.config,
+                                       control_msgs_msg_JointTrajectoryControllerState_desc, kRos2TypeName,
+                                       topic_name, opened)) {
     return 1;
   }
-  const dds_entity_t participant = opened.participant;
-  dds_qos_t* qos = helix::testing::ros2_default_qos();
-  const dds_entity_t reader = dds_create_reader(participant, opened.topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (reader < 0) {
-    std::fprintf(stderr, "probe: dds_create_reader: %s\n", dds_strretcode(reader));
-    return 1;
-  }
-
   auto* message = control_msgs_msg_JointTrajectoryControllerState__alloc();
-  void* samples[1] = {message};
-  dds_sample_info_t info[1];
-  bool matched = false;
-  long received = 0;
-  const dds_time_t deadline = dds_time() + static_cast<dds_duration_t>(seconds * 1e9);
-  while (g_stop == 0 && dds_time() < deadline) {
-    if (!matched) {
-      dds_subscription_matched_status_t status{};
-      if (dds_get_subscription_matched_status(reader, &status) == DDS_RETCODE_OK && status.current_count > 0) {
-        matched = true;
-        std::printf("matched\n");
-      }
-    }
-    const dds_return_t n = dds_take(reader, samples, info, 1, 1);
-    if (n <= 0) {
-      dds_sleepfor(DDS_MSECS(2));
-      continue;
-    }
-    if (!info[0].valid_data) continue;
-    ++received;
-    const control_msgs_msg_JointTrajectoryControllerState& m = *message;
-    std::printf("sample %d %u %u", m.header.stamp.sec, m.header.stamp.nanosec, m.joint_names._length);
-    for (uint32_t i = 0; i < m.joint_names._length; ++i) std::printf(" %s", m.joint_names._buffer[i]);
-    for (const trajectory_msgs_msg_JointTrajectoryPoint* point :
-         {&m.reference, &m.feedback, &m.error, &m.output, &m.desired, &m.actual}) {
-      print_values(point->positions);
-      print_values(point->velocities);
-    }
-    std::printf(" multi_dof %u %u\n", m.multi_dof_joint_names._length, m.multi_dof_reference.transforms._length);
-  }
+  const long received = helix::testing::read_ros2_samples(
+      opened, message, args.seconds, [](const control_msgs_msg_JointTrajectoryControllerState& m) {
+        std::printf("sample %d %u %u", m.header.stamp.sec, m.header.stamp.nanosec, m.joint_names._length);
+        for (uint32_t i = 0; i < m.joint_names._length; ++i) std::printf(" %s", m.joint_names._buffer[i]);
+        for (const trajectory_msgs_msg_JointTrajectoryPoint* point :
+             {&m.reference, &m.feedback, &m.error, &m.output, &m.desired, &m.actual}) {
+          print_values(point->positions);
+          print_values(point->velocities);
+        }
+        std::printf(" multi_dof %u %u\n", m.multi_dof_joint_names._length,
+                    m.multi_dof_reference.transforms._length);
+      });
   control_msgs_msg_JointTrajectoryControllerState_free(message, DDS_FREE_ALL);
-  dds_delete(participant);
+  dds_delete(opened.participant);
+  if (received < 0) return 1;
   std::fprintf(stderr, "probe: %ld samples\n", received);
   return received > 0 ? 0 : 1;
 }

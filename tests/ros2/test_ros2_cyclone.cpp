@@ -15,14 +15,15 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "child_process.hpp"
 #include "../runtime/dds_test_support.hpp"
+#include "child_process.hpp"
 
 namespace helix {
 namespace {
@@ -45,9 +46,10 @@ struct JointStatesSample {
   int efforts = -1;
 };
 
-// The probe's "sample ..." lines.
-std::vector<JointStatesSample> parse_samples(const std::string& log) {
-  std::vector<JointStatesSample> samples;
+// Hands the rest of each "sample ..." line of a probe's log to read_one; keeps what it returns.
+template <typename Sample, typename ReadOne>
+std::vector<Sample> parse_sample_lines(const std::string& log, ReadOne read_one) {
+  std::vector<Sample> samples;
   std::istringstream lines(log);
   std::string line;
   while (std::getline(lines, line)) {
@@ -55,21 +57,31 @@ std::vector<JointStatesSample> parse_samples(const std::string& log) {
     std::string word;
     in >> word;
     if (word != "sample") continue;
-    JointStatesSample s;
-    int64_t sec = 0, nanosec = 0;
-    size_t count = 0;
-    in >> sec >> nanosec >> s.frame_id >> count;
-    s.stamp_ns = sec * 1'000'000'000 + nanosec;
-    s.names.resize(count);
-    s.position.resize(count);
-    s.velocity.resize(count);
-    for (auto& n : s.names) in >> n;
-    for (auto& p : s.position) in >> p;
-    for (auto& v : s.velocity) in >> v;
-    in >> word >> s.efforts;
-    if (in && word == "efforts") samples.push_back(s);
+    if (std::optional<Sample> s = read_one(in)) samples.push_back(*std::move(s));
   }
   return samples;
+}
+
+// cyclone_joint_states_probe's samples.
+std::vector<JointStatesSample> parse_samples(const std::string& log) {
+  return parse_sample_lines<JointStatesSample>(
+      log, [](std::istringstream& in) -> std::optional<JointStatesSample> {
+        JointStatesSample s;
+        std::string word;
+        int64_t sec = 0, nanosec = 0;
+        size_t count = 0;
+        in >> sec >> nanosec >> s.frame_id >> count;
+        s.stamp_ns = sec * 1'000'000'000 + nanosec;
+        s.names.resize(count);
+        s.position.resize(count);
+        s.velocity.resize(count);
+        for (auto& n : s.names) in >> n;
+        for (auto& p : s.position) in >> p;
+        for (auto& v : s.velocity) in >> v;
+        in >> word >> s.efforts;
+        if (!in || word != "efforts") return std::nullopt;
+        return s;
+      });
 }
 
 int64_t realtime_now_ns() {
@@ -177,28 +189,23 @@ struct ControllerStateSample {
 enum ControllerStatePoint { kReference, kFeedback, kError, kOutput, kDesired, kActual };
 
 std::vector<ControllerStateSample> parse_controller_states(const std::string& log) {
-  std::vector<ControllerStateSample> samples;
-  std::istringstream lines(log);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream in(line);
-    std::string word;
-    in >> word;
-    if (word != "sample") continue;
-    ControllerStateSample s;
-    int64_t sec = 0, nanosec = 0;
-    size_t count = 0;
-    in >> sec >> nanosec >> count;
-    s.names.resize(count);
-    for (auto& n : s.names) in >> n;
-    for (auto& v : s.values) {
-      v.resize(count);
-      for (double& x : v) in >> x;
-    }
-    in >> word >> s.multi_dof_names >> s.multi_dof_transforms;
-    if (in && word == "multi_dof") samples.push_back(s);
-  }
-  return samples;
+  return parse_sample_lines<ControllerStateSample>(
+      log, [](std::istringstream& in) -> std::optional<ControllerStateSample> {
+        ControllerStateSample s;
+        std::string word;
+        int64_t sec = 0, nanosec = 0;
+        size_t count = 0;
+        in >> sec >> nanosec >> count;
+        s.names.resize(count);
+        for (auto& n : s.names) in >> n;
+        for (auto& v : s.values) {
+          v.resize(count);
+          for (double& x : v) in >> x;
+        }
+        in >> word >> s.multi_dof_names >> s.multi_dof_transforms;
+        if (!in || word != "multi_dof") return std::nullopt;
+        return s;
+      });
 }
 
 // The measured q from helixctl state ("... q q1 q2 ... dq ...").
