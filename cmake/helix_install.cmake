@@ -31,10 +31,8 @@ foreach(name IN LISTS helix_exported_libraries)
   set_target_properties(helix_${name} PROPERTIES EXPORT_NAME ${name})
   # Libraries built with a sanitizer call its run-time library: whatever links them, also a
   # project outside this tree, must link it too.
-  if(HELIX_SANITIZE)
-    target_link_options(helix_${name} INTERFACE -fsanitize=address,undefined)
-  elseif(HELIX_SANITIZE_THREAD)
-    target_link_options(helix_${name} INTERFACE -fsanitize=thread)
+  if(HELIX_SANITIZER_FLAGS)
+    target_link_options(helix_${name} INTERFACE ${HELIX_SANITIZER_FLAGS})
   endif()
   install(TARGETS helix_${name} EXPORT helixTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${name}/include)

@@ -19,7 +19,6 @@ if(NOT EXISTS "${HELIX_FIXTURES_DIR}/README.md")
                   "tests will fail. Set HELIX_FIXTURES_DIR to the shared/fixtures folder.")
 endif()
 
-# helix_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, its tests registered with CTest.
 # helix_add_test(NAME SOURCES ... LIBS ... [PROPERTIES KEY VALUE ...]): one GoogleTest binary,
 # each of its tests a CTest test (with the given test properties as well).
 function(helix_add_test name)
