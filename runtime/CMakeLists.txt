@@ -27,7 +27,6 @@ add_library(helix_runtime STATIC
   clock/steady_clock.cpp
   loop/fixed_rate_loop.cpp
   controller/limit_enforcer.cpp
-  controller/controller.cpp
   controller/controller_1.cpp
   controller/controller_2.cpp
   controller/controller_3.cpp

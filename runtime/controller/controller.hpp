@@ -38,21 +38,6 @@
 
 namespace helix::runtime {
 
-// Compute-time categories of the loop statistics (LoopCounters::compute_by_category).
-enum TickCategory : int {
-  kCategoryIdle = 0,  // idle or holding at rest
-  kCategoryMoveJoints = 1,
-  kCategoryMovePose = 2,
-  kCategoryMovePoint = 3,
-  kCategoryStop = 4,
-  kCategoryHold = 5,
-  kCategoryRecover = 6,
-  kCategoryFault = 7,
-  kCategoryExecuteTrajectory = 8,
-  kCategoryMoveLinear = 9,
-};
-const char* category_name(int category);
-
 // What one tick did, for the log and the tests.
 struct ControllerTick {
   ControllerState state = ControllerState::kIdle;
@@ -77,20 +62,15 @@ class Controller {
   uint32_t active_request_id() const { return active_ ? active_->request.id : 0; }
   const JointVector<N>& measured_q() const { return q_meas_; }
   const JointVector<N>& commanded_q() const { return enforcer_.last_q(); }
-  const JointVector<N>& commanded_dq() const { return enforcer_.last_dq(); }
   // The state the next motion begins from (commanded_state.hpp).
   OtgState<N> commanded_state() const;
   // What the generators plan with: the model's limits less its margins, with the daemon's
   // fractions, a little inside the enforcer's (its rounding tolerance).
   const OtgLimits<N>& generator_limits() const { return otg_limits_; }
-  // Franka's checks on the stream sent to the arm (begun at start-up, reset where the command
-  // restarts from the measured pose).
-  const FrankaSignalCheck<N>& signal_check() const { return signal_check_; }
   const LimitEnforcer<N>& enforcer() const { return enforcer_; }
   const ArmModel<N>& model() const { return model_; }
   const JointLimits<N>& limits() const { return enforcer_.limits(); }
   const ControllerTick& last_tick() const { return tick_; }
-  bool initialised() const { return initialised_; }
 
  private:
   struct Active {
@@ -111,7 +91,7 @@ class Controller {
   void start_active(const MotionRequest& request);
   JointVector<N> motion_step();
   MotionTick<N> motion_tick() const;
-  void check_completion(const TickContext& context);
+  void check_completion();
   void publish_status(const TickContext& context);
   // The command restarts at rest at q (start-up, recover, after lost contact).
   void restart_command_at(const JointVector<N>& q);

@@ -138,7 +138,7 @@ int Controller<N>::update(const TickContext& context) {
       }
     }
     io_.publish_joint_command(command_sample_);
-    check_completion(context);
+    check_completion();
   }
   if (context.tick % static_cast<uint64_t>(status_every_ticks_) == 0) publish_status(context);
 
@@ -249,7 +249,7 @@ void Controller<N>::handle_request(const MotionRequest& request) {
   if (active_) {
     Reason why{};
     set_reason(why, "%s by request %u (%s)",
-               request.kind == RequestKind::kStop || request.kind == RequestKind::kHold ? "stopped" : "preempted",
+               uses(request.kind, kBrakes) ? "stopped" : "preempted",
                static_cast<unsigned>(request.id), to_string(request.kind));
     finish_active(ReplyKind::kFailed, why.data());
   }
@@ -275,38 +275,15 @@ void Controller<N>::start_active(const MotionRequest& request) {
   Active& a = active_.emplace();
   a.request = request;
   a.q_goal = q_now;
-  // The one place that maps a request kind to its motion type.
-  switch (request.kind) {
-    case RequestKind::kMoveJoints:
-      a.motion.template emplace<JointMove<N>>(JointMove<N>::goal_of(request), request.speed_scale);
-      break;
-    case RequestKind::kMovePose:
-      a.motion.template emplace<PoseMove<N>>(request, model_inside_margin_, config_, q_now);
-      break;
-    case RequestKind::kMovePoint:
-      a.motion.template emplace<PointMove<N>>(request, model_inside_margin_, config_, q_now);
-      break;
-    case RequestKind::kStop:
-      a.motion.template emplace<StopMove<N>>();
-      break;
-    case RequestKind::kExecuteTrajectory:
-      if (request.trajectory->point_count == 0) {  // an empty trajectory stops (as ros2_control's)
-        a.motion.template emplace<StopMove<N>>();
-        break;
-      }
-      copy_points(*request.trajectory, trajectory_points_);
-      a.motion.template emplace<TrajectoryMove<N>>(trajectory_points_, request.speed_scale, trajectory_planning_, io_);
-      break;
-    case RequestKind::kMoveLinear:
-      a.motion.template emplace<LinearMove<N>>(request, model_inside_margin_, cartesian_limits_, linear_planning_, io_);
-      break;
-    case RequestKind::kHold:
-    case RequestKind::kRecover:
-      break;
+  if (uses(request.kind, kUsesWaypoints) && request.trajectory->point_count == 0) {
+    a.motion.template emplace<StopMove<N>>();  // an empty trajectory stops (as ros2_control's)
+  } else {
+    const MotionSetup<N> setup{model_inside_margin_, config_, q_now, cartesian_limits_, linear_planning_,
+                               trajectory_planning_, trajectory_points_, io_};
+    begin_motion<N>(a.motion, request, setup);
   }
   a.request.trajectory = nullptr;  // the io's storage is only valid until its next poll_request
-  const bool stops = request.kind == RequestKind::kStop ||
-                     (request.kind == RequestKind::kExecuteTrajectory && request.trajectory->point_count == 0);
+  const bool stops = std::holds_alternative<StopMove<N>>(a.motion);
   state_ = stops ? ControllerState::kHolding : ControllerState::kMoving;
 }
 
@@ -365,8 +342,7 @@ JointVector<N> Controller<N>::motion_step() {
 }
 
 template <int N>
-void Controller<N>::check_completion(const TickContext& context) {
-  (void)context;
+void Controller<N>::check_completion() {
   if (!active_ || !active_->settling) return;
   Active& a = *active_;
   const double error = (q_meas_ - a.q_goal).cwiseAbs().maxCoeff();
@@ -389,9 +365,7 @@ void Controller<N>::finish_active(ReplyKind kind, const char* reason_or_null) {
   Reason reason{};
   if (reason_or_null != nullptr) detail::copy_reason(reason, reason_or_null);
   reply(active_->request.id, kind, &reason);
-  const bool was_stop = active_->request.kind == RequestKind::kStop ||
-                        (active_->request.kind == RequestKind::kExecuteTrajectory &&
-                         std::holds_alternative<StopMove<N>>(active_->motion));
+  const bool was_stop = std::holds_alternative<StopMove<N>>(active_->motion);
   if (active_->settling) {
     rest_.hold(active_->q_goal);
     rest_ticks_ = 0;
@@ -471,9 +445,7 @@ template <int N>
 int Controller<N>::category() const {
   if (state_ == ControllerState::kFault) return kCategoryFault;
   if (!active_) return kCategoryIdle;
-  if (active_->request.kind == RequestKind::kExecuteTrajectory) return kCategoryExecuteTrajectory;
-  if (active_->request.kind == RequestKind::kMoveLinear) return kCategoryMoveLinear;
-  return static_cast<int>(active_->request.kind) + 1;
+  return tick_category(active_->request.kind);
 }
 
 }  // namespace helix::runtime

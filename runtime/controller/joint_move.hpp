@@ -26,6 +26,10 @@ OtgLimits<N> scaled_in_time(const OtgLimits<N>& l, double speed_scale) {
 template <int N>
 class JointMove {
  public:
+  static constexpr RequestKind kKind = RequestKind::kMoveJoints;
+
+  JointMove(const MotionRequest& request, const MotionSetup<N>&) : JointMove(goal_of(request), request.speed_scale) {}
+  // The joint move of another motion (move_pose's, to its IK solution).
   JointMove(const JointVector<N>& q_goal, double speed_scale) : q_goal_(q_goal), speed_scale_(speed_scale) {}
 
   static JointVector<N> goal_of(const MotionRequest& request) {

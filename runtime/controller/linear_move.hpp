@@ -239,9 +239,14 @@ class LinearPlanning final : public OffLoopJob {
 template <int N>
 class LinearMove {
  public:
-  LinearMove(const MotionRequest& request, const ArmModel<N>& model, const CartesianLimits& limits,
-             LinearPlanning<N>& planning, ControllerIo& io)
-      : model_(model), limits_(limits), speed_scale_(request.speed_scale), planning_(planning), io_(io) {
+  static constexpr RequestKind kKind = RequestKind::kMoveLinear;
+
+  LinearMove(const MotionRequest& request, const MotionSetup<N>& setup)
+      : model_(setup.model),
+        limits_(setup.cartesian_limits),
+        speed_scale_(request.speed_scale),
+        planning_(setup.linear_planning),
+        io_(setup.io) {
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) T_goal_(r, c) = request.T_target[static_cast<size_t>(4 * r + c)];
     }

@@ -1,10 +1,12 @@
-// What every motion kind (joint move, pose move, point move, stop; one file each) shares:
-// the tick it is given and the status it returns. A motion is begun from a request, then
-// stepped once a tick from the commanded state (controller/commanded_state.hpp; its first step
-// plans from it): it proposes the next commanded q within the bounds of the context (the limit
-// enforcer still checks it) and says how it stands. The controller
-// holds the active one in a std::variant (controller/motion_variant.hpp): a new kind is a new
-// file and one entry there. Real-time safe: no allocation, no I/O.
+// What every motion kind (joint move, pose move, point move, stop, ...; one file each) shares:
+// the set-up it is begun with, the tick it is given and the status it returns. Each motion
+// type names the request kind it serves (`static constexpr RequestKind kKind`, a row of
+// types/request_kinds.hpp) and is built from (request, MotionSetup). It is then stepped once a
+// tick from the commanded state (controller/commanded_state.hpp; its first step plans from
+// it): it proposes the next commanded q within the bounds of the tick (the limit enforcer
+// still checks it) and says how it stands. The controller holds the active one in a
+// std::variant (controller/motion_variant.hpp): a new kind is a new file and one entry there.
+// Real-time safe: no allocation, no I/O.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,13 @@
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
+namespace helix {
+struct CartesianLimits;  // helix/planners/linear_path.hpp
+}
+namespace helix::config {
+struct DaemonConfig;
+}
+
 namespace helix::runtime {
 
 enum class MotionStatus : uint8_t {
@@ -22,6 +31,28 @@ enum class MotionStatus : uint8_t {
                // reason filled on arrival is a note for the completion reply)
   kCompleted,  // done now (a stop at rest)
   kFailed,     // cannot go on: the reason is filled; the controller brakes to rest
+};
+
+// What a motion may be begun with, besides its request: the same for every kind, so the
+// controller begins any kind the same way (motion_variant.hpp's begin_motion). The off-loop
+// planning state lives in the controller, which outlives its motions.
+template <int N>
+class LinearPlanning;
+template <int N>
+class TrajectoryPlanning;
+struct TrajectoryPayload;
+class ControllerIo;
+
+template <int N>
+struct MotionSetup {
+  const ArmModel<N>& model;  // the arm with the enforcer's position band: what IK and QP see
+  const config::DaemonConfig& config;
+  const JointVector<N>& q_now;  // the last command
+  const CartesianLimits& cartesian_limits;
+  LinearPlanning<N>& linear_planning;
+  TrajectoryPlanning<N>& trajectory_planning;
+  TrajectoryPayload& trajectory_points;  // the controller's copy of execute_trajectory's waypoints
+  ControllerIo& io;
 };
 
 // One tick, as the motion sees it.

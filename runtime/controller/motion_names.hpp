@@ -8,19 +8,7 @@
 
 namespace helix::runtime {
 
-inline const char* to_string(RequestKind kind) {
-  switch (kind) {
-    case RequestKind::kMoveJoints: return "move_joints";
-    case RequestKind::kMovePose: return "move_pose";
-    case RequestKind::kMovePoint: return "move_point";
-    case RequestKind::kStop: return "stop";
-    case RequestKind::kHold: return "hold";
-    case RequestKind::kRecover: return "recover";
-    case RequestKind::kExecuteTrajectory: return "execute_trajectory";
-    case RequestKind::kMoveLinear: return "move_linear";
-  }
-  return "unknown";
-}
+inline const char* to_string(RequestKind kind) { return is_known(kind) ? info(kind).name : "unknown"; }
 
 inline const char* to_string(ControllerState state) {
   switch (state) {
@@ -53,9 +41,6 @@ inline const char* to_string(IkMethod method) {
   return "unknown";
 }
 
-inline bool is_known(RequestKind kind) {
-  return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(RequestKind::kMoveLinear);
-}
 inline bool is_known(IkMethod method) {
   return static_cast<uint8_t>(method) <= static_cast<uint8_t>(IkMethod::kBest);
 }

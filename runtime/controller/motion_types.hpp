@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdint>
 
+#include "types/request_kinds.hpp"
+
 namespace helix::runtime {
 
 inline constexpr int kMaxJoints = 8;   // joint count of the largest arm a sample can carry
@@ -18,9 +20,6 @@ using Reason = std::array<char, kReasonLength>;  // NUL-terminated text
 // full-speed duration (a typo, not a wish: 1e-300 was once accepted and never finished).
 inline constexpr double kMinSpeedScale = 1e-3;
 
-enum class RequestKind : uint8_t {
-  kMoveJoints, kMovePose, kMovePoint, kStop, kHold, kRecover, kExecuteTrajectory, kMoveLinear
-};
 enum class IkMethod : uint8_t { kNewton, kTranspose, kRedundancy, kDls, kBest };
 
 struct TrajectoryPayload;  // controller/trajectory_payload.hpp

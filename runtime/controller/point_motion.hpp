@@ -67,8 +67,6 @@ class PointMotion {
     start_status_ = controller_.start(q, goal, std::span<const VirtualWall>(walls_.data(), static_cast<size_t>(wall_count_)));
     last_tip_step_m_ = 0.0;
     wall_approach_m_ = 0.0;
-    braking_ticks_ = 0;
-    resyncs_ = 0;
     braking_ = false;
     fallback_ticks_ = 0;
     phase_ = Phase::kReaching;
@@ -86,7 +84,6 @@ class PointMotion {
     }
     if ((controller_.state().q.array() != t.q.array()).any()) {
       controller_.resync(t.q);
-      ++resyncs_;
     }
     if (within_tolerance()) return begin_brake(t, q_next);
     JointVector<N> up, down;
@@ -137,18 +134,12 @@ class PointMotion {
       controller_.resync(q_next);
       braking_ = true;
       ++fallback_ticks_;
-      ++braking_ticks_;
       return PointStepStatus::kRunning;
     }
     q_next = t.q;
     return fail(status == ReachStatus::kRunning || status == ReachStatus::kConverged ? ReachStatus::kStalled : status,
                 reason);
   }
-
-  // Ticks braked because the box held no acceptable step, and re-synchronisations to a
-  // command the enforcer changed: both 0 in normal operation.
-  int braking_ticks() const { return braking_ticks_; }
-  int resyncs() const { return resyncs_; }
 
   double distance_to_goal_m() const { return controller_.state().distance_to_goal; }
 
@@ -278,8 +269,6 @@ class PointMotion {
   int max_iterations_;
   std::array<VirtualWall, kMaxWalls> walls_{};
   int wall_count_ = 0;
-  int braking_ticks_ = 0;
-  int resyncs_ = 0;
   ReachStatus start_status_ = ReachStatus::kInvalidInput;
   Phase phase_ = Phase::kReaching;
   JerkBrake<N> brake_;  // the fallback, then the brake to rest

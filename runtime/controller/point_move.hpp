@@ -11,11 +11,12 @@ namespace helix::runtime {
 template <int N>
 class PointMove {
  public:
-  // model: the arm with the enforcer's position band.
-  PointMove(const MotionRequest& request, const ArmModel<N>& model, const config::DaemonConfig& config,
-            const JointVector<N>& q_now)
-      : speed_scale_(request.speed_scale), motion_(model, config) {
-    motion_.begin(request, q_now);
+  static constexpr RequestKind kKind = RequestKind::kMovePoint;
+
+  // The QP steps inside the set-up's model: the arm with the enforcer's position band.
+  PointMove(const MotionRequest& request, const MotionSetup<N>& setup)
+      : speed_scale_(request.speed_scale), motion_(setup.model, setup.config) {
+    motion_.begin(request, setup.q_now);
   }
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {

@@ -20,15 +20,18 @@ namespace helix::runtime {
 template <int N>
 class PoseMove {
  public:
-  // model: the arm with the enforcer's position band (what IK must stay inside).
-  PoseMove(const MotionRequest& request, const ArmModel<N>& model, const config::DaemonConfig& config,
-           const JointVector<N>& q_now)
-      : method_(request.ik_method), speed_scale_(request.speed_scale), solver_(make_solver(method_, model, config)) {
+  static constexpr RequestKind kKind = RequestKind::kMovePose;
+
+  // IK stays inside the set-up's model: the arm with the enforcer's position band.
+  PoseMove(const MotionRequest& request, const MotionSetup<N>& setup)
+      : method_(request.ik_method),
+        speed_scale_(request.speed_scale),
+        solver_(make_solver(method_, setup.model, setup.config)) {
     Mat4 T_sd;
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) T_sd(r, c) = request.T_target[static_cast<size_t>(4 * r + c)];
     }
-    ik_init(solver_, T_sd, q_now);
+    ik_init(solver_, T_sd, setup.q_now);
   }
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {

@@ -108,9 +108,102 @@ bool validate_trajectory(const TrajectoryPayload* t, const JointVector<N>& q_min
   return true;
 }
 
-// Checks the fields of `request` that its kind uses. q_min/q_max are the enforcer's limits
-// (margin applied); tip_position is where the tool tip is now (for the wall check); reach_m
-// bounds the tool origin's distance from the base for any q.
+// move_joints' target: one value per joint, each finite and inside the range.
+template <int N>
+bool validate_joint_target(const MotionRequest& request, const JointVector<N>& q_min, const JointVector<N>& q_max,
+                           Reason& reason) {
+  if (request.joint_count != N) {
+    set_reason(reason, "wrong joint count: q_target has %u values, the arm has %d joints",
+               static_cast<unsigned>(request.joint_count), N);
+    return false;
+  }
+  for (int i = 0; i < N; ++i) {
+    const double q = request.q_target[static_cast<size_t>(i)];
+    if (!std::isfinite(q)) {
+      set_reason(reason, "q_target[%d] is not a finite number", i);
+      return false;
+    }
+    if (q < q_min(i) || q > q_max(i)) {
+      set_reason(reason, "q_target[%d] = %.6g rad is outside joint %d's limits [%.6g, %.6g] rad (with margin)", i,
+                 q, i + 1, q_min(i), q_max(i));
+      return false;
+    }
+  }
+  return true;
+}
+
+// A goal pose: finite, rigid, its position within reach.
+inline bool validate_pose(const MotionRequest& request, double reach_m, Reason& reason) {
+  Mat4 T;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      const double v = request.T_target[static_cast<size_t>(4 * r + c)];
+      if (!std::isfinite(v)) {
+        set_reason(reason, "T_target[%d][%d] is not a finite number", r, c);
+        return false;
+      }
+      T(r, c) = v;
+    }
+  }
+  if (!is_rigid_transform(T, 1e-6)) {
+    set_reason(reason, "T_target is not a rigid transform (R must be orthonormal with det +1, last row 0 0 0 1)");
+    return false;
+  }
+  return within_reach("T_target's position", T.topRightCorner<3, 1>(), reach_m, reason);
+}
+
+// A goal point within reach and its walls: finite, with a normal, neither the start nor the
+// goal behind one.
+inline bool validate_point(const MotionRequest& request, const Vec3& tip_position, double reach_m, Reason& reason) {
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(request.p_goal[static_cast<size_t>(k)])) {
+      set_reason(reason, "p_goal[%d] is not a finite number", k);
+      return false;
+    }
+  }
+  if (!within_reach("p_goal", Vec3(request.p_goal[0], request.p_goal[1], request.p_goal[2]), reach_m, reason)) {
+    return false;
+  }
+  if (request.wall_count > kMaxWalls) {
+    set_reason(reason, "%u walls: at most %d", static_cast<unsigned>(request.wall_count), kMaxWalls);
+    return false;
+  }
+  for (int w = 0; w < request.wall_count; ++w) {
+    const Wall& wall = request.walls[static_cast<size_t>(w)];
+    double norm2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double n = wall.normal[static_cast<size_t>(k)];
+      const double p = wall.point[static_cast<size_t>(k)];
+      if (!std::isfinite(n) || !std::isfinite(p)) {
+        set_reason(reason, "wall %d has a non-finite normal or point", w);
+        return false;
+      }
+      norm2 += n * n;
+    }
+    if (!(norm2 > 1e-12)) {
+      set_reason(reason, "wall %d has a zero normal", w);
+      return false;
+    }
+    const double d = wall_distance(wall, tip_position);
+    if (d < -kWallTolerance_m) {
+      set_reason(reason, "the start violates wall %d: the tool tip is %.6g m on the wrong side", w, -d);
+      return false;
+    }
+    // A goal behind a wall can never be reached: refused now rather than after the tip
+    // has pressed against the wall until the planner gives up.
+    const double d_goal = wall_distance(wall, Vec3(request.p_goal[0], request.p_goal[1], request.p_goal[2]));
+    if (d_goal < -kWallTolerance_m) {
+      set_reason(reason, "p_goal is %.6g m behind wall %d: it cannot be reached", -d_goal, w);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Checks the fields of `request` that its kind uses (types/request_kinds.hpp), and only
+// those: the one validation of every request, whichever road it came by. q_min/q_max are the
+// enforcer's limits (margin applied); tip_position is where the tool tip is now (for the wall
+// check); reach_m bounds the tool origin's distance from the base for any q.
 template <int N>
 bool validate_request(const MotionRequest& request, const JointVector<N>& q_min, const JointVector<N>& q_max,
                       const Vec3& tip_position, double reach_m, Reason& reason) {
@@ -118,120 +211,31 @@ bool validate_request(const MotionRequest& request, const JointVector<N>& q_min,
     set_reason(reason, "request id 0 is reserved (means \"no request\")");
     return false;
   }
-  if (!is_known(request.kind)) {
-    set_reason(reason, "unknown request kind %u", static_cast<unsigned>(request.kind));
+  const RequestKind kind = request.kind;
+  if (!is_known(kind)) {
+    set_reason(reason, "unknown request kind %u", static_cast<unsigned>(kind));
     return false;
   }
-  const bool moves = request.kind == RequestKind::kMoveJoints || request.kind == RequestKind::kMovePose ||
-                     request.kind == RequestKind::kMovePoint || request.kind == RequestKind::kExecuteTrajectory ||
-                     request.kind == RequestKind::kMoveLinear;
-  if (moves && !(request.speed_scale >= kMinSpeedScale && request.speed_scale <= 1.0)) {
+  if (uses(kind, kUsesSpeedScale) && !(request.speed_scale >= kMinSpeedScale && request.speed_scale <= 1.0)) {
     set_reason(reason, "speed_scale %g is outside [%g, 1] (a fraction of the velocity limits)", request.speed_scale,
                kMinSpeedScale);
     return false;
   }
-  switch (request.kind) {
-    case RequestKind::kMoveJoints: {
-      if (request.joint_count != N) {
-        set_reason(reason, "wrong joint count: q_target has %u values, the arm has %d joints",
-                   static_cast<unsigned>(request.joint_count), N);
-        return false;
-      }
-      for (int i = 0; i < N; ++i) {
-        const double q = request.q_target[static_cast<size_t>(i)];
-        if (!std::isfinite(q)) {
-          set_reason(reason, "q_target[%d] is not a finite number", i);
-          return false;
-        }
-        if (q < q_min(i) || q > q_max(i)) {
-          set_reason(reason, "q_target[%d] = %.6g rad is outside joint %d's limits [%.6g, %.6g] rad (with margin)",
-                     i, q, i + 1, q_min(i), q_max(i));
-          return false;
-        }
-      }
-      return true;
-    }
-    case RequestKind::kMovePose:
-    case RequestKind::kMoveLinear: {
-      if (request.kind == RequestKind::kMoveLinear && N < 6) {
-        set_reason(reason, "move_linear keeps the tool's orientation too: it needs 6 or more joints, the arm has %d", N);
-        return false;
-      }
-      if (request.kind == RequestKind::kMovePose && !is_known(request.ik_method)) {
-        set_reason(reason, "unknown IK method %u (known: newton, transpose, redundancy, dls, best)",
-                   static_cast<unsigned>(request.ik_method));
-        return false;
-      }
-      Mat4 T;
-      for (int r = 0; r < 4; ++r) {
-        for (int c = 0; c < 4; ++c) {
-          const double v = request.T_target[static_cast<size_t>(4 * r + c)];
-          if (!std::isfinite(v)) {
-            set_reason(reason, "T_target[%d][%d] is not a finite number", r, c);
-            return false;
-          }
-          T(r, c) = v;
-        }
-      }
-      if (!is_rigid_transform(T, 1e-6)) {
-        set_reason(reason, "T_target is not a rigid transform (R must be orthonormal with det +1, last row 0 0 0 1)");
-        return false;
-      }
-      return within_reach("T_target's position", T.topRightCorner<3, 1>(), reach_m, reason);
-    }
-    case RequestKind::kMovePoint: {
-      for (int k = 0; k < 3; ++k) {
-        if (!std::isfinite(request.p_goal[static_cast<size_t>(k)])) {
-          set_reason(reason, "p_goal[%d] is not a finite number", k);
-          return false;
-        }
-      }
-      if (!within_reach("p_goal", Vec3(request.p_goal[0], request.p_goal[1], request.p_goal[2]), reach_m, reason)) {
-        return false;
-      }
-      if (request.wall_count > kMaxWalls) {
-        set_reason(reason, "%u walls: at most %d", static_cast<unsigned>(request.wall_count), kMaxWalls);
-        return false;
-      }
-      for (int w = 0; w < request.wall_count; ++w) {
-        const Wall& wall = request.walls[static_cast<size_t>(w)];
-        double norm2 = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const double n = wall.normal[static_cast<size_t>(k)];
-          const double p = wall.point[static_cast<size_t>(k)];
-          if (!std::isfinite(n) || !std::isfinite(p)) {
-            set_reason(reason, "wall %d has a non-finite normal or point", w);
-            return false;
-          }
-          norm2 += n * n;
-        }
-        if (!(norm2 > 1e-12)) {
-          set_reason(reason, "wall %d has a zero normal", w);
-          return false;
-        }
-        const double d = wall_distance(wall, tip_position);
-        if (d < -kWallTolerance_m) {
-          set_reason(reason, "the start violates wall %d: the tool tip is %.6g m on the wrong side", w, -d);
-          return false;
-        }
-        // A goal behind a wall can never be reached: refused now rather than after the tip
-        // has pressed against the wall until the planner gives up.
-        const double d_goal = wall_distance(wall, Vec3(request.p_goal[0], request.p_goal[1], request.p_goal[2]));
-        if (d_goal < -kWallTolerance_m) {
-          set_reason(reason, "p_goal is %.6g m behind wall %d: it cannot be reached", -d_goal, w);
-          return false;
-        }
-      }
-      return true;
-    }
-    case RequestKind::kExecuteTrajectory:
-      return validate_trajectory<N>(request.trajectory, q_min, q_max, reason);
-    case RequestKind::kStop:
-    case RequestKind::kHold:
-    case RequestKind::kRecover:
-      return true;
+  if (uses(kind, kNeedsSixJoints) && N < 6) {
+    set_reason(reason, "%s keeps the tool's orientation too: it needs 6 or more joints, the arm has %d",
+               to_string(kind), N);
+    return false;
   }
-  return false;
+  if (uses(kind, kUsesJointTarget) && !validate_joint_target<N>(request, q_min, q_max, reason)) return false;
+  if (uses(kind, kUsesIkMethod) && !is_known(request.ik_method)) {
+    set_reason(reason, "unknown IK method %u (known: newton, transpose, redundancy, dls, best)",
+               static_cast<unsigned>(request.ik_method));
+    return false;
+  }
+  if (uses(kind, kUsesPose) && !validate_pose(request, reach_m, reason)) return false;
+  if (uses(kind, kUsesPoint) && !validate_point(request, tip_position, reach_m, reason)) return false;
+  if (uses(kind, kUsesWaypoints) && !validate_trajectory<N>(request.trajectory, q_min, q_max, reason)) return false;
+  return true;
 }
 
 }  // namespace helix::runtime

@@ -12,6 +12,11 @@ namespace helix::runtime {
 template <int N>
 class StopMove {
  public:
+  static constexpr RequestKind kKind = RequestKind::kStop;
+
+  StopMove() = default;
+  StopMove(const MotionRequest&, const MotionSetup<N>&) {}
+
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason&) {
     if (ticks_ == 0) brake_.plan(t.state, t.otg);
     ++ticks_;

@@ -138,10 +138,17 @@ inline void describe_refusal(const TrajectoryResult& r, int point_count, Reason&
 template <int N>
 class TrajectoryMove {
  public:
-  // points: the controller's copy of the request's waypoints, kept until the next trajectory.
-  TrajectoryMove(const TrajectoryPayload& points, double speed_scale, TrajectoryPlanning<N>& planning,
-                 ControllerIo& io)
-      : points_(points), speed_scale_(speed_scale), planning_(planning), io_(io) {}
+  static constexpr RequestKind kKind = RequestKind::kExecuteTrajectory;
+
+  // The request's waypoints are only valid until the io's next poll: they are copied into the
+  // set-up's storage, the controller's, kept until the next trajectory.
+  TrajectoryMove(const MotionRequest& request, const MotionSetup<N>& setup)
+      : points_(setup.trajectory_points),
+        speed_scale_(request.speed_scale),
+        planning_(setup.trajectory_planning),
+        io_(setup.io) {
+    copy_points(*request.trajectory, setup.trajectory_points);
+  }
 
   MotionStatus step(const MotionTick<N>& t, JointVector<N>& q_next, Reason& why) {
     const StartStep start = start_.step(

@@ -17,7 +17,6 @@ static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::JointState
 static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.q_target())>> == kMaxJoints);
 static_assert(std::tuple_size_v<std::remove_reference_t<decltype(msg::MotionRequest{}.walls())>> == kMaxWalls);
 
-
 template <typename Sample, typename Idl>
 void stream_to_idl(const Sample& in, uint64_t stamp_ns, Idl& out) {
   out.sequence_number(in.sequence);
@@ -36,13 +35,6 @@ bool stream_from_idl(const Idl& in, Sample& out) {
   out.joint_count = in.joint_count();
   out.q = in.q();
   out.dq = in.dq();
-  return true;
-}
-
-bool finite_all(const double* values, int count) {
-  for (int i = 0; i < count; ++i) {
-    if (!std::isfinite(values[i])) return false;
-  }
   return true;
 }
 
@@ -129,9 +121,49 @@ void from_idl(const msg::MotionReply& in, MotionReply& out) {
   set_reason(out.reason, in.reason().c_str());
 }
 
+namespace {
+
+// The wire enumerator of each kind: the table's WIRE column (types/request_kinds.hpp) names
+// it, so a row whose enumerator idl/MotionRequest.idl lacks does not compile.
+constexpr msg::RequestKind wire_kind(RequestKind kind) {
+  switch (kind) {
+#define HELIX_WIRE_KIND_CASE(Enum, name, wire, uses, command, help) \
+  case RequestKind::k##Enum:                                        \
+    return msg::REQUEST_##wire;
+    HELIX_REQUEST_KINDS(HELIX_WIRE_KIND_CASE)
+#undef HELIX_WIRE_KIND_CASE
+  }
+  return msg::REQUEST_PING;  // not a kind: never reached for a known one
+}
+
+// No two kinds share an enumerator and none is the bridge's own ping.
+constexpr bool wire_kinds_distinct() {
+  for (size_t i = 0; i < runtime::kRequestKinds.size(); ++i) {
+    const msg::RequestKind w = wire_kind(runtime::kRequestKinds[i].kind);
+    if (w == msg::REQUEST_PING) return false;
+    for (size_t j = 0; j < i; ++j) {
+      if (wire_kind(runtime::kRequestKinds[j].kind) == w) return false;
+    }
+  }
+  return true;
+}
+static_assert(wire_kinds_distinct(), "each request kind needs its own wire enumerator, not REQUEST_PING");
+
+bool kind_of_wire(uint32_t wire, RequestKind& kind) {
+  for (const runtime::RequestKindInfo& row : runtime::kRequestKinds) {
+    if (static_cast<uint32_t>(wire_kind(row.kind)) == wire) {
+      kind = row.kind;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void to_idl(const MotionRequest& in, msg::MotionRequest& out) {
   out.id(in.id);
-  out.kind(static_cast<msg::RequestKind>(in.kind));
+  out.kind(wire_kind(in.kind));
   out.joint_count(in.joint_count);
   out.q_target() = in.q_target;
   out.speed_scale(in.speed_scale);
@@ -146,14 +178,18 @@ void to_idl(const MotionRequest& in, msg::MotionRequest& out) {
   }
 }
 
+// Conversion only: what the plain type cannot hold is refused here; every value it can hold,
+// non-finite numbers included, goes on to the controller's one validation
+// (controller/request_validation.hpp), which checks the fields the kind uses.
 bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
-  const auto kind = static_cast<uint32_t>(in.kind());
-  if (kind > 255 || !runtime::is_known(static_cast<RequestKind>(kind))) {
-    set_reason(why, "unknown request kind " + std::to_string(kind));
+  const auto wire = static_cast<uint32_t>(in.kind());
+  RequestKind kind{};
+  if (!kind_of_wire(wire, kind)) {
+    set_reason(why, "unknown request kind " + std::to_string(wire));
     return false;
   }
-  if (static_cast<RequestKind>(kind) == RequestKind::kExecuteTrajectory) {  // carries no waypoints here
-    set_reason(why, "execute_trajectory comes on the trajectory_request topic");
+  if (runtime::uses(kind, runtime::kUsesWaypoints)) {  // this topic carries no waypoints
+    set_reason(why, std::string(runtime::to_string(kind)) + " comes on the trajectory_request topic");
     return false;
   }
   const auto method = static_cast<uint32_t>(in.ik_method());
@@ -173,7 +209,7 @@ bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
     return false;
   }
   out.id = in.id();
-  out.kind = static_cast<RequestKind>(kind);
+  out.kind = kind;
   out.joint_count = in.joint_count();
   out.q_target = in.q_target();
   out.speed_scale = in.speed_scale();
@@ -185,43 +221,6 @@ bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why) {
   for (int i = 0; i < kMaxWalls; ++i) {
     out.walls[i].normal = in.walls()[i].normal();
     out.walls[i].point = in.walls()[i].point();
-  }
-  // A non-finite number must never reach the loop, whatever the kind.
-  if (!std::isfinite(out.speed_scale)) {
-    set_reason(why, "speed_scale is not finite");
-    return false;
-  }
-  switch (out.kind) {
-    case RequestKind::kMoveJoints:
-      for (int i = 0; i < out.joint_count; ++i) {
-        if (!std::isfinite(out.q_target[i])) {
-          set_reason(why, "q_target[" + std::to_string(i) + "] is not finite");
-          return false;
-        }
-      }
-      break;
-    case RequestKind::kMovePose:
-    case RequestKind::kMoveLinear:
-      if (!finite_all(out.T_target.data(), 16)) {
-        set_reason(why, "T_target has a non-finite entry");
-        return false;
-      }
-      break;
-    case RequestKind::kMovePoint:
-      if (!finite_all(out.p_goal.data(), 3)) {
-        set_reason(why, "p_goal is not finite");
-        return false;
-      }
-      for (int i = 0; i < out.wall_count; ++i) {
-        if (!finite_all(out.walls[i].normal.data(), 3) ||
-            !finite_all(out.walls[i].point.data(), 3)) {
-          set_reason(why, "walls[" + std::to_string(i) + "] is not finite");
-          return false;
-        }
-      }
-      break;
-    default:
-      break;
   }
   return true;
 }
@@ -280,10 +279,6 @@ bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& poin
                         std::to_string(runtime::kMaxTrajectoryPoints));
     return false;
   }
-  if (!std::isfinite(in.speed_scale())) {
-    set_reason(why, "speed_scale is not finite");
-    return false;
-  }
   out = MotionRequest{};
   out.id = in.id();
   out.kind = RequestKind::kExecuteTrajectory;
@@ -300,13 +295,7 @@ bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& poin
     points.q[k] = p.positions();
     points.dq[k] = p.velocities();
     points.ddq[k] = p.accelerations();
-    points.time_from_start_s[k] = p.time_from_start();
-    // A non-finite number must never reach the loop (the controller names the joint as well).
-    if (!finite_all(points.q[k].data(), in.joint_count()) || !finite_all(points.dq[k].data(), in.joint_count()) ||
-        !finite_all(points.ddq[k].data(), in.joint_count()) || !std::isfinite(points.time_from_start_s[k])) {
-      set_reason(why, "waypoint " + std::to_string(k + 1) + " has a non-finite value");
-      return false;
-    }
+    points.time_from_start_s[k] = p.time_from_start();  // judged by the controller, as every number
   }
   return true;
 }

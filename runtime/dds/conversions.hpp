@@ -1,8 +1,9 @@
 // Conversions between the controller's plain types (controller/motion_types.hpp) and the
 // types fastddsgen generates from idl/. The DDS thread and the clients use them; the loop
-// never sees a generated type. Conversions from the wire check what the plain type cannot
-// hold (counts above kMaxJoints or kMaxWalls, enum values out of range, non-finite numbers)
-// and say why; limits, joint count and reachability are the controller's to check.
+// never sees a generated type. Conversions from the wire refuse only what the plain type
+// cannot hold (counts above kMaxJoints, kMaxWalls or kMaxTrajectoryPoints, enum values out of
+// range) and say why; every number it can hold, non-finite ones too, is the controller's to
+// judge, with the limits, the joint count and the reach (controller/request_validation.hpp).
 #pragma once
 
 #include <cstdint>
@@ -50,13 +51,13 @@ void to_idl(const MotionReply& in, msg::MotionReply& out);
 void from_idl(const msg::MotionReply& in, MotionReply& out);
 
 void to_idl(const MotionRequest& in, msg::MotionRequest& out);
-// false, with why filled, when the request cannot be represented or carries non-finite values.
+// false, with why filled, when the request cannot be represented.
 bool from_idl(const msg::MotionRequest& in, MotionRequest& out, Reason& why);
 
 // execute_trajectory: the request's id and speed scale with its waypoints (in.trajectory).
 void to_idl(const MotionRequest& in, msg::TrajectoryRequest& out);
 // The request (kind execute_trajectory, trajectory pointing to `points`) and its waypoints;
-// false, with why, for a count beyond the payload or non-finite values.
+// false, with why, for a count beyond the payload.
 bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& points, MotionRequest& out, Reason& why);
 
 // NUL-terminated copy, truncated to fit.

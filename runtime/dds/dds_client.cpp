@@ -167,7 +167,7 @@ bool DdsClient::wait_for_streams(Seconds timeout) {
 SendStatus DdsClient::send(const runtime::MotionRequest& request) {
   open_request_endpoints();
   ReturnCode_t code = ReturnCode_t::RETCODE_ERROR;
-  if (request.kind == runtime::RequestKind::kExecuteTrajectory) {
+  if (runtime::uses(request.kind, runtime::kUsesWaypoints)) {  // on the trajectory_request topic
     if (trajectory_writer_ == nullptr) {
       trajectory_writer_ = participant_.publisher().create_datawriter(
           &participant_.topic<msg::TrajectoryRequestPubSubType>("trajectory_request"), trajectory_writer_qos());

@@ -119,7 +119,7 @@ bool DdsControllerIo::poll_request(runtime::MotionRequest& request) {
     trajectories_released_.fetch_add(1, std::memory_order_release);
   }
   if (!request_queue_.pop(request)) return false;
-  holding_trajectory_ = request.kind == RequestKind::kExecuteTrajectory;
+  holding_trajectory_ = runtime::uses(request.kind, runtime::kUsesWaypoints);
   return true;
 }
 

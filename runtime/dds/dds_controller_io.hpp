@@ -81,9 +81,6 @@ class DdsControllerIo final : public runtime::ControllerIo {
   bool run_off_loop(runtime::OffLoopJob& job) override { return worker_.submit(job); }
 
   // Any thread.
-  // Other participants writing this daemon's controller_status: other daemons on the same
-  // domain and prefix (updated by the DDS thread as discovery reports them).
-  int other_daemons() const { return other_daemons_.load(std::memory_order_acquire); }
   uint64_t dropped_samples() const { return dropped_.load(std::memory_order_relaxed); }
   uint64_t rejected_requests() const { return rejected_.load(std::memory_order_relaxed); }
   uint64_t refused_requests() const { return refused_.load(std::memory_order_relaxed); }

@@ -18,10 +18,10 @@
 #include "controller/motion_types.hpp"
 #include "loop/latency_histogram.hpp"
 #include "loop/stop_flag.hpp"
+#include "types/request_kinds.hpp"  // kTickCategories: compute time is kept per request kind
 
 namespace helix::runtime {
 
-inline constexpr int kTickCategories = 10;  // compute time is kept per category (request kind)
 
 struct LoopCounters {
   uint64_t ticks = 0;

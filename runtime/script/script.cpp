@@ -22,13 +22,14 @@ void read_array(const YamlField& f, std::array<double, K>& out, size_t count) {
 
 RequestKind read_kind(const YamlField& f) {
   const std::string k = f.as_string();
-  for (RequestKind kind : {RequestKind::kMoveJoints, RequestKind::kMovePose, RequestKind::kMovePoint,
-                           RequestKind::kStop, RequestKind::kHold, RequestKind::kRecover,
-                           RequestKind::kExecuteTrajectory, RequestKind::kMoveLinear}) {
-    if (k == to_string(kind)) return kind;
+  RequestKind kind{};
+  if (parse_request_kind(k, kind)) return kind;
+  std::string known;
+  for (size_t i = 0; i < kRequestKinds.size(); ++i) {
+    known += i == 0 ? "" : i + 1 == kRequestKinds.size() ? " or " : ", ";
+    known += kRequestKinds[i].name;
   }
-  f.fail("unknown kind '" + k +
-         "' (expected move_joints, move_pose, move_linear, move_point, stop, hold, recover or execute_trajectory)");
+  f.fail("unknown kind '" + k + "' (expected " + known + ")");
 }
 
 IkMethod read_method(const YamlField& f) {
@@ -106,8 +107,9 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     }
     r.joint_count = static_cast<uint8_t>(n);
   }
-  if (r.kind == RequestKind::kMoveJoints && r.joint_count == 0) {
-    throw InputError(e.file(), e.line(), e.path() + ".q_target", "move_joints needs q_target (or q_target_deg)");
+  if (uses(r.kind, kUsesJointTarget) && r.joint_count == 0) {
+    throw InputError(e.file(), e.line(), e.path() + ".q_target",
+                     std::string(to_string(r.kind)) + " needs q_target (or q_target_deg)");
   }
   if (e.has("speed_scale")) r.speed_scale = e["speed_scale"].as_double();
   if (e.has("T_target")) {
@@ -122,14 +124,14 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     } else {
       f.fail("expected 4 rows of 4 numbers (or 16 numbers, row-major)");
     }
-  } else if (r.kind == RequestKind::kMovePose || r.kind == RequestKind::kMoveLinear) {
+  } else if (uses(r.kind, kUsesPose)) {
     throw InputError(e.file(), e.line(), e.path() + ".T_target", std::string(to_string(r.kind)) + " needs T_target");
   }
   if (e.has("ik_method")) r.ik_method = read_method(e["ik_method"]);
   if (e.has("p_goal")) {
     read_array(e["p_goal"], r.p_goal, 3);
-  } else if (r.kind == RequestKind::kMovePoint) {
-    throw InputError(e.file(), e.line(), e.path() + ".p_goal", "move_point needs p_goal");
+  } else if (uses(r.kind, kUsesPoint)) {
+    throw InputError(e.file(), e.line(), e.path() + ".p_goal", std::string(to_string(r.kind)) + " needs p_goal");
   }
   if (e.has("keep_axis")) r.keep_axis = e["keep_axis"].as_bool();
   if (e.has("walls")) {
@@ -152,8 +154,9 @@ ScriptEntry read_entry(const YamlField& e, size_t index) {
     config::to_payload(config::read_trajectory_csv(path), *payload);
   } else if (e.has("points")) {
     payload = read_points(e["points"]);
-  } else if (r.kind == RequestKind::kExecuteTrajectory) {
-    throw InputError(e.file(), e.line(), e.path() + ".points", "execute_trajectory needs points or file");
+  } else if (uses(r.kind, kUsesWaypoints)) {
+    throw InputError(e.file(), e.line(), e.path() + ".points",
+                     std::string(to_string(r.kind)) + " needs points or file");
   }
   if (e.has("blend_tolerance")) {
     const YamlField f = e["blend_tolerance"];
@@ -193,10 +196,7 @@ bool ScriptIo::poll_request(MotionRequest& request) {
 }
 
 void ScriptIo::publish_reply(const MotionReply& reply) {
-  if (replies_.size() == replies_.capacity()) {
-    ++dropped_replies_;
-    return;
-  }
+  if (replies_.size() == replies_.capacity()) return;  // the loop never waits for room
   replies_.push_back({tick_, reply});
 }
 

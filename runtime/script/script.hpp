@@ -64,8 +64,6 @@ class ScriptIo final : public ControllerIo {
   const std::vector<RecordedReply>& replies() const { return replies_; }
   const ControllerStatus& last_status() const { return last_status_; }
   const JointCommandSample& last_command() const { return last_command_; }
-  uint64_t dropped_replies() const { return dropped_replies_; }
-  bool all_released() const { return next_ == entries_.size(); }
 
   // The last reply for request id (nullptr: none yet).
   const RecordedReply* final_reply(uint32_t id) const;
@@ -75,7 +73,6 @@ class ScriptIo final : public ControllerIo {
   size_t next_ = 0;
   uint64_t tick_ = 0;
   std::vector<RecordedReply> replies_;
-  uint64_t dropped_replies_ = 0;
   ControllerStatus last_status_{};
   JointCommandSample last_command_{};
 };

@@ -1,6 +1,6 @@
 # DDS bridge and daemon-over-DDS tests (need Fast DDS: HELIX_BUILD_DAEMON).
 if(HELIX_BUILD_DAEMON)
-  helix_add_test(dds_bridge_test SOURCES test_dds_bridge.cpp LIBS helix::dds)
+  helix_add_test(dds_bridge_test SOURCES test_dds_bridge.cpp test_request_kinds.cpp LIBS helix::dds)
   helix_add_test(ros2_dds_test SOURCES test_ros2_dds.cpp LIBS helix::dds helix::config)
   if(TARGET helixd)
     # helixd, helixctl and helix-sim-driver run as processes from HELIX_BIN_DIR.

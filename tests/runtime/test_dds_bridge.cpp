@@ -433,8 +433,11 @@ TEST(DdsControllerIo, RequestReplyAndStreamsReachAClient) {
   EXPECT_EQ(status.loop.log_records_dropped, kFakeLogRecordsDropped);
 }
 
-// Raw wire requests the plain type cannot hold, or with non-finite numbers: the bridge
-// answers them itself with a reason, and the loop never sees them.
+// Raw wire requests the plain type cannot hold (counts beyond its arrays, enumerators it does
+// not know, waypoints on a topic that carries none): the bridge answers them itself with a
+// reason, and the loop never sees them. Numbers the plain type can hold, non-finite ones
+// included, are the controller's to judge (request_validation.hpp, the one validation; its
+// test is Controller.BadRequestsAreRejectedWithTheirReason): the bridge passes them on unchanged.
 TEST(DdsControllerIo, MalformedRequestsAreRejectedByTheBridgeWithAReason) {
   const DdsSettings settings = dds_test_settings(153, "t153");
   DdsParticipant daemon_side(settings, "daemon");
@@ -460,32 +463,39 @@ TEST(DdsControllerIo, MalformedRequestsAreRejectedByTheBridgeWithAReason) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<Case> cases = {
-      {101, [&](msg::MotionRequest& m) { m.q_target()[2] = nan; }, "q_target[2] is not finite"},
+      {101, [](msg::MotionRequest& m) { m.kind(msg::REQUEST_EXECUTE_TRAJECTORY); },
+       "execute_trajectory comes on the trajectory_request topic"},
       {102, [](msg::MotionRequest& m) { m.joint_count(9); }, "joint_count 9 exceeds 8"},
       {103, [](msg::MotionRequest& m) { m.ik_method(static_cast<msg::IkMethod>(42)); },
        "unknown IK method 42"},
       {104, [](msg::MotionRequest& m) { m.kind(static_cast<msg::RequestKind>(17)); },
        "unknown request kind 17"},
       {105, [](msg::MotionRequest& m) { m.wall_count(9); }, "wall_count 9 exceeds 8"},
-      {106, [&](msg::MotionRequest& m) { m.speed_scale(nan); }, "speed_scale is not finite"},
-      {107,
-       [&](msg::MotionRequest& m) {
-         m.kind(msg::REQUEST_MOVE_POINT);
-         m.wall_count(1);
-         m.walls()[0].normal()[1] = std::numeric_limits<double>::infinity();
-       },
-       "walls[0] is not finite"},
-      {108,
-       [&](msg::MotionRequest& m) {
-         m.kind(msg::REQUEST_MOVE_POSE);
-         m.T_target()[5] = nan;
-       },
-       "T_target has a non-finite entry"},
+  };
+  const std::vector<std::function<void(msg::MotionRequest&)>> passed_on = {
+      [&](msg::MotionRequest& m) { m.q_target()[2] = nan; },
+      [&](msg::MotionRequest& m) { m.speed_scale(nan); },
+      [&](msg::MotionRequest& m) {
+        m.kind(msg::REQUEST_MOVE_POINT);
+        m.wall_count(1);
+        m.walls()[0].normal()[1] = std::numeric_limits<double>::infinity();
+      },
+      [&](msg::MotionRequest& m) {
+        m.kind(msg::REQUEST_MOVE_POSE);
+        m.T_target()[5] = nan;
+      },
   };
   for (const Case& c : cases) {
     msg::MotionRequest wire;
     to_idl(move_joints_request(c.id), wire);
     c.spoil(wire);
+    ASSERT_TRUE(raw->write(&wire));
+  }
+  uint32_t id = 200;
+  for (const auto& spoil : passed_on) {
+    msg::MotionRequest wire;
+    to_idl(move_joints_request(++id), wire);
+    spoil(wire);
     ASSERT_TRUE(raw->write(&wire));
   }
   for (const Case& c : cases) {
@@ -495,7 +505,10 @@ TEST(DdsControllerIo, MalformedRequestsAreRejectedByTheBridgeWithAReason) {
     EXPECT_NE(reason_text(replies[0].reason).find(c.reason), std::string::npos)
         << reason_text(replies[0].reason);
   }
-  EXPECT_EQ(loop.requests_taken(), 0u);
+  for (int i = 0; i < 2000 && loop.requests_taken() < passed_on.size(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(loop.requests_taken(), passed_on.size());
   EXPECT_EQ(io.rejected_requests(), cases.size());
   client_side.publisher().delete_datawriter(raw);
 }

@@ -96,7 +96,7 @@ class CyclingIo final : public ControllerIo {
   uint64_t sent_tick_ = 0;
   uint64_t done_tick_ = 0;
   bool previous_done_ = true;
-  static constexpr size_t kKinds = static_cast<size_t>(RequestKind::kMoveLinear) + 1;
+  static constexpr size_t kKinds = kRequestKindCount;
   std::array<uint64_t, kKinds> completed_{}, failed_{}, rejected_{};
   OffLoopWorker worker_;
 };

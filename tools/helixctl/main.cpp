@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -358,7 +359,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-wait", o.no_wait, "return once the request is accepted");
 
-  auto* move_joints = app.add_subcommand("move-joints", "joint-space move to q (rad)");
+  // One subcommand per request kind, named and described by its row of the request-kind table
+  // (types/request_kinds.hpp); its options are its own, below.
+  std::array<CLI::App*, helix::runtime::kRequestKindCount> kind_commands{};
+  const auto add_kind_command = [&app, &kind_commands](RequestKind kind) {
+    const auto& row = helix::runtime::info(kind);
+    return kind_commands[static_cast<size_t>(kind)] = app.add_subcommand(row.command, row.help);
+  };
+  auto* move_joints = add_kind_command(RequestKind::kMoveJoints);
   move_joints->add_option("q", o.q, "target joint values")->required()->check(kFiniteNumber);
   move_joints->add_flag("--deg", o.degrees, "values in degrees");
   move_joints->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
@@ -371,7 +379,7 @@ int main(int argc, char** argv) {
     command->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes)")->expected(3)->check(kFiniteNumber);
     command->add_flag("--deg", o.degrees, "--rpy in degrees");
   };
-  auto* move_pose = app.add_subcommand("move-pose", "move the tool to pose T (IK in the loop)");
+  auto* move_pose = add_kind_command(RequestKind::kMovePose);
   add_pose_options(move_pose);
   move_pose->add_option("--method", o.method, "IK method")
       ->check(CLI::IsMember({"newton", "transpose", "redundancy", "dls", "best"}))
@@ -379,12 +387,12 @@ int main(int argc, char** argv) {
   move_pose->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
-  auto* move_linear = app.add_subcommand("move-linear", "move the tool on a straight line to pose T");
+  auto* move_linear = add_kind_command(RequestKind::kMoveLinear);
   add_pose_options(move_linear);
   move_linear->add_option("--speed", o.speed, "fraction of the Cartesian limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
-  auto* move_point = app.add_subcommand("move-point", "move the tool tip to a point (m)");
+  auto* move_point = add_kind_command(RequestKind::kMovePoint);
   move_point->add_option("p", o.point, "x y z")->expected(3)->required()->check(kFiniteNumber);
   move_point->add_flag("--keep-axis", o.keep_axis, "keep the tool axis direction");
   move_point->add_option("--wall", o.walls, "virtual wall: nx ny nz px py pz (allowed side n)")
@@ -394,8 +402,7 @@ int main(int argc, char** argv) {
   move_point->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
-  auto* run_trajectory = app.add_subcommand(
-      "run-trajectory", "execute a joint trajectory from a CSV file (t,q1..qN[,dq..][,ddq..]; without t: untimed)");
+  auto* run_trajectory = add_kind_command(RequestKind::kExecuteTrajectory);
   run_trajectory->add_option("file", o.trajectory_file, "trajectory CSV, up to 256 waypoints")
       ->required()
       ->check(CLI::ExistingFile);
@@ -406,9 +413,9 @@ int main(int argc, char** argv) {
                    "untimed: pass interior waypoints within this many rad (each joint) instead of exactly, [0, 0.5]")
       ->check(kFiniteNumber & CLI::Range(0.0, helix::runtime::kMaxBlendTolerance_rad));
 
-  auto* stop = app.add_subcommand("stop", "decelerate to rest, then hold");
-  auto* hold = app.add_subcommand("hold", "hold the current position");
-  auto* recover = app.add_subcommand("recover", "clear a fault");
+  add_kind_command(RequestKind::kStop);
+  add_kind_command(RequestKind::kHold);
+  add_kind_command(RequestKind::kRecover);
   auto* state = app.add_subcommand("state", "print the measured joint state");
   state->add_flag("--follow", o.follow, "print every sample until interrupted");
   state->add_option("--count", o.count, "with --follow: stop after this many samples");
@@ -427,14 +434,10 @@ int main(int argc, char** argv) {
   try {
     // ROS_DOMAIN_ID replaces the default domain; an explicit --domain is more specific still.
     if (app.get_option("--domain")->count() == 0) helix::dds::apply_ros_domain_id(o.dds);
-    if (*move_joints) return send(RequestKind::kMoveJoints);
-    if (*move_pose) return send(RequestKind::kMovePose);
-    if (*move_linear) return send(RequestKind::kMoveLinear);
-    if (*move_point) return send(RequestKind::kMovePoint);
-    if (*run_trajectory) return send(RequestKind::kExecuteTrajectory);
-    if (*stop) return send(RequestKind::kStop);
-    if (*hold) return send(RequestKind::kHold);
-    if (*recover) return send(RequestKind::kRecover);
+    for (const auto& row : helix::runtime::kRequestKinds) {
+      const CLI::App* command = kind_commands[static_cast<size_t>(row.kind)];
+      if (command != nullptr && *command) return send(row.kind);
+    }
     if (*state) return show_state(o);
     if (*status) return show_status(o);
   } catch (const helix::dds::NotPermitted& e) {  // DDS Security: an observer identity

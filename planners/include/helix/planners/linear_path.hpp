@@ -128,8 +128,6 @@ class LinearPath {
   double duration() const { return duration_; }
   double length_m() const { return length_; }
   double angle_rad() const { return angle_; }
-  // s's own limits (after the speed scale): v, a, j in 1/s, 1/s^2, 1/s^3.
-  const otg::AxisLimits& s_limits() const { return limits_s_; }
 
   // s and its derivatives at t: 0 before the start (and after a refused plan), 1 (at rest)
   // from duration() on.

@@ -118,7 +118,7 @@ struct QpResult {
   Eigen::Matrix<double, MaxM, 1> lambda_ineq = Eigen::Matrix<double, MaxM, 1>::Zero();
   double objective = 0.0;
   QpKktResiduals kkt;
-  // The active set at the end, as constraint ids (see QpSolver::upper_id etc.); a warm start
+  // The active set at the end, as constraint ids (QpSolver's "Constraint ids"); a warm start
   // reads it back.
   std::array<int, MaxN> active{};
   int active_count = 0;
@@ -144,9 +144,6 @@ class QpSolver {
   static constexpr double kInfeasibleMargin = 1e-9;
 
   // Constraint ids: upper bound of x_i is i, lower bound is MaxN + i, inequality j is 2 MaxN + j.
-  static constexpr int upper_id(int i) { return i; }
-  static constexpr int lower_id(int i) { return MaxN + i; }
-  static constexpr int ineq_id(int j) { return 2 * MaxN + j; }
 
   QpSolver() = default;
   explicit QpSolver(const QpSettings& settings) : settings_(settings) {}

@@ -159,13 +159,11 @@ class ToolTipController {
     trace_size_ = 0;
   }
   int trace_size() const { return trace_size_; }
-  int trace_dropped() const { return trace_dropped_; }
 
   // Sets the goal and walls and checks the start. kRunning when a step can follow.
   ReachStatus start(const JointVector<N>& q0, const Vec3& p_goal, std::span<const VirtualWall> walls) {
     iterations_ = 0;
     trace_size_ = 0;
-    trace_dropped_ = 0;
     wall_count_ = 0;
     qp_result_.active_count = 0;
     started_ = false;
@@ -334,7 +332,6 @@ class ToolTipController {
   // Wall k as used: unit normal pointing to the allowed side, allowed when normal . p >= offset.
   const Vec3& wall_normal(int k) const { return normals_[static_cast<size_t>(k)]; }
   double wall_offset(int k) const { return offsets_[static_cast<size_t>(k)]; }
-  const Vec3& initial_axis() const { return axis_init_; }
 
  private:
   void evaluate(const JointVector<N>& q, ReachState<N>& s) const {
@@ -399,10 +396,7 @@ class ToolTipController {
 
   void record(const ReachState<N>& s) {
     if (trace_.empty()) return;
-    if (trace_size_ >= static_cast<int>(trace_.size())) {
-      ++trace_dropped_;
-      return;
-    }
+    if (trace_size_ >= static_cast<int>(trace_.size())) return;  // the caller's buffer is full
     TraceRow& row = trace_[static_cast<size_t>(trace_size_++)];
     row.iteration = iterations_;
     row.q.resize(N);
@@ -436,7 +430,6 @@ class ToolTipController {
   QpResult<3, MaxWalls> wall_result_;
   std::span<TraceRow> trace_;
   int trace_size_ = 0;
-  int trace_dropped_ = 0;
 };
 
 }  // namespace helix
