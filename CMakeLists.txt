@@ -95,12 +95,17 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# One library per concept; dependencies flow kinematics <- planners <- runtime, kinematics <- calibration,
-# io (file reading and atomic writing) <- calibration, config, runtime; calibration and
-# config <- security <- runtime/dds.
+# One library per concept, in layers that only include downwards (tests/layers/check_layers.py
+# holds the table; docs/design.md explains it), bottom to top:
+#   kinematics <- planners <- io, model <- calibration, security
+#   <- runtime types (runtime/types, config, clock) <- loop, backend, controller, script
+#   <- dds, daemon <- tools.
+# io is file reading, atomic writing and the YAML reader; model reads robot models (helix's
+# YAML through io's reader, URDF) and writes them as YAML.
 add_subdirectory(kinematics)
-add_subdirectory(io)
 add_subdirectory(planners)
+add_subdirectory(io)
+add_subdirectory(model)
 add_subdirectory(calibration)
 add_subdirectory(security)
 add_subdirectory(runtime)

@@ -4,7 +4,7 @@
 #
 # Layout under P:
 #   include/helix/...           the libraries' public headers (kinematics, planners, ...)
-#   include/helix/runtime/...   runtime/'s headers, included as "config/robot_model_loader.hpp"
+#   include/helix/runtime/...   runtime/'s headers, included as "types/motion_types.hpp"
 #   include/helix/msg/...       the C++ types fastddsgen generates from idl/
 #   lib/.../libhelix_*.a        the static libraries
 #   lib/.../cmake/helix/        helixConfig.cmake, helixConfigVersion.cmake, helixTargets.cmake
@@ -22,7 +22,7 @@ set(HELIX_INSTALL_DATADIR share/helix)
 # name here (its <name>/include folder, if any, is installed with it; runtime/ headers are
 # installed as a whole below); a new third-party dependency is one more find_dependency line in
 # cmake/helixConfig.cmake.in and one more Debian package in CPACK_DEBIAN_PACKAGE_DEPENDS.
-set(helix_exported_libraries kinematics io planners calibration config security runtime)
+set(helix_exported_libraries kinematics io planners model calibration config security runtime)
 if(TARGET helix_dds)
   list(APPEND helix_exported_libraries dds_types ros2_types dds)
 endif()

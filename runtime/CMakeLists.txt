@@ -1,20 +1,13 @@
-# Configuration loading (YAML): used by helixd and by the offline tool.
+# helixd's configuration (helixd.yaml, its robot model through helix::model) and the trajectory
+# file of helixctl run-trajectory; its include folder (runtime/) also holds the plain data types
+# (types/) and the installed-data lookup (config/data_files.hpp) the tools share.
 add_library(helix_config STATIC
-  config/yaml_reader.cpp
-  config/robot_model_loader.cpp
-  config/robot_model_writer.cpp
-  config/urdf_model_loader.cpp
-  config/model_source.cpp
   config/daemon_config.cpp
   config/trajectory_csv.cpp)
 add_library(helix::config ALIAS helix_config)
 target_include_directories(helix_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/helix/runtime>)
-# URDF: liburdfdom parses, tinyxml2 gives the line numbers liburdfdom does not.
-find_package(urdfdom REQUIRED)
-find_package(tinyxml2 REQUIRED)
-target_include_directories(helix_config PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(helix_config PUBLIC helix::kinematics helix::planners helix::io yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_link_libraries(helix_config PUBLIC helix::kinematics helix::planners helix::io helix::model)
 
 # DDS bridge and generated types (helixd, helixctl, the simulated driver).
 if(HELIX_BUILD_DAEMON)

@@ -12,7 +12,7 @@ add_library(helix_security STATIC
 add_library(helix::security ALIAS helix_security)
 target_include_directories(helix_security PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-# io for its atomic file writer (atomic_file.hpp), config for the YAML reader.
+# io for its atomic file writer (atomic_file.hpp) and the YAML reader (yaml_reader.hpp).
 target_link_libraries(helix_security
   PUBLIC helix::kinematics
-  PRIVATE helix::io helix::config OpenSSL::Crypto tinyxml2::tinyxml2)
+  PRIVATE helix::io OpenSSL::Crypto tinyxml2::tinyxml2)

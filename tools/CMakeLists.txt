@@ -31,8 +31,8 @@ foreach(joints RANGE 1 8)
   endforeach()
 endforeach()
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/helix)
-target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::calibration helix::config
-  helix::security helix::cli_exit)
+target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::model helix::calibration
+  helix::config helix::security helix::cli_exit)
 target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml"
   HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has

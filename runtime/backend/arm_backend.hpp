@@ -2,7 +2,7 @@
 // over DDS. Called from the loop thread only; implementations are real-time safe.
 #pragma once
 
-#include "controller/motion_types.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

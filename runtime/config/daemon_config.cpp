@@ -5,9 +5,9 @@
 #include <numbers>
 #include <utility>
 
-#include "config/robot_model_loader.hpp"
-#include "config/urdf_model_loader.hpp"
-#include "config/yaml_reader.hpp"
+#include "helix/io/yaml_reader.hpp"
+#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 
 namespace helix::config {
 namespace {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "controller/trajectory_payload.hpp"
 #include "helix/input_error.hpp"
 #include "helix/planners/joint_trajectory.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace helix::config {
 

@@ -26,7 +26,6 @@
 #include "config/daemon_config.hpp"
 #include "controller/controller_io.hpp"
 #include "controller/limit_enforcer.hpp"
-#include "controller/motion_types.hpp"
 #include "controller/motion_variant.hpp"
 #include "controller/request_validation.hpp"
 #include "controller/commanded_state.hpp"
@@ -35,6 +34,7 @@
 #include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 #include "loop/fixed_rate_loop.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

@@ -5,8 +5,8 @@
 // implements them with lock-free SPSC queues drained by its own thread).
 #pragma once
 
-#include "controller/motion_types.hpp"
 #include "loop/off_loop_job.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

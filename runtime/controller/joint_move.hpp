@@ -11,9 +11,9 @@
 #include <cstdint>
 
 #include "controller/motion.hpp"
-#include "controller/motion_names.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
+#include "types/motion_names.hpp"
 
 namespace helix::runtime {
 

@@ -10,9 +10,9 @@
 #include <cstdint>
 
 #include "controller/limit_enforcer.hpp"
-#include "controller/motion_types.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

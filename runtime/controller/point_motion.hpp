@@ -35,12 +35,12 @@
 #include "controller/commanded_state.hpp"
 #include "controller/jerk_brake.hpp"
 #include "controller/motion.hpp"
-#include "controller/motion_types.hpp"
 #include "controller/point_step_box.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

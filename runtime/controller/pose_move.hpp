@@ -11,9 +11,9 @@
 #include "controller/jerk_brake.hpp"
 #include "controller/joint_move.hpp"
 #include "controller/motion.hpp"
-#include "controller/motion_names.hpp"
 #include "controller/request_validation.hpp"
 #include "helix/planners/ik_solver.hpp"
+#include "types/motion_names.hpp"
 
 namespace helix::runtime {
 

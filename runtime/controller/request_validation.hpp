@@ -8,9 +8,9 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "controller/motion_names.hpp"
-#include "controller/motion_types.hpp"
-#include "controller/trajectory_payload.hpp"
+#include "types/motion_names.hpp"
+#include "types/motion_types.hpp"
+#include "types/trajectory_payload.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/lie_group.hpp"

@@ -30,10 +30,10 @@
 #include "controller/motion.hpp"
 #include "controller/planned_start.hpp"
 #include "controller/request_validation.hpp"
-#include "controller/trajectory_payload.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 #include "helix/planners/trajectory_blend.hpp"
 #include "loop/off_loop_job.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace helix::runtime {
 

@@ -1,4 +1,4 @@
-// Conversions between the controller's plain types (controller/motion_types.hpp) and the
+// Conversions between the controller's plain types (types/motion_types.hpp) and the
 // types fastddsgen generates from idl/. The DDS thread and the clients use them; the loop
 // never sees a generated type. Conversions from the wire check what the plain type cannot
 // hold (counts above kMaxJoints or kMaxWalls, enum values out of range, non-finite numbers)
@@ -8,15 +8,15 @@
 #include <cstdint>
 #include <string>
 
-#include "controller/motion_names.hpp"
-#include "controller/motion_types.hpp"
-#include "controller/trajectory_payload.hpp"
 #include "helix/msg/ControllerStatus.h"
 #include "helix/msg/JointCommand.h"
 #include "helix/msg/JointState.h"
 #include "helix/msg/MotionReply.h"
 #include "helix/msg/MotionRequest.h"
 #include "helix/msg/TrajectoryRequest.h"
+#include "types/motion_names.hpp"
+#include "types/motion_types.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace helix::dds {
 
@@ -63,7 +63,7 @@ bool from_idl(const msg::TrajectoryRequest& in, runtime::TrajectoryPayload& poin
 void set_reason(Reason& reason, const std::string& text);
 std::string reason_text(const Reason& reason);
 
-// The enum names live with the types (controller/motion_names.hpp); re-exported here for the
+// The enum names live with the types (types/motion_names.hpp); re-exported here for the
 // bridge's users.
 using runtime::parse_ik_method;
 using runtime::to_string;

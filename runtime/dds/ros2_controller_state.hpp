@@ -20,10 +20,10 @@
 #include <string>
 
 #include "control_msgs/msg/JointTrajectoryControllerState.h"
-#include "controller/motion_types.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/ros2_joint_states.hpp"
 #include "dds/ros2_publish_clock.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::dds {
 

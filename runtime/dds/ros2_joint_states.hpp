@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "config/daemon_config.hpp"
-#include "controller/motion_types.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/ros2_publish_clock.hpp"
 #include "sensor_msgs/msg/JointState.h"
+#include "types/motion_types.hpp"
 
 namespace helix::dds {
 

@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "controller/trajectory_payload.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/ros2_joint_states.hpp"
 #include "trajectory_msgs/msg/JointTrajectory.h"
+#include "types/trajectory_payload.hpp"
 
 namespace eprosima::fastdds::dds {
 class DataReaderListener;

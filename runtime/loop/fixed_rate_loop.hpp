@@ -15,9 +15,9 @@
 #include <cstdint>
 
 #include "clock/clock.hpp"
-#include "controller/motion_types.hpp"
 #include "loop/latency_histogram.hpp"
 #include "loop/stop_flag.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

@@ -4,8 +4,8 @@
 #include <numbers>
 
 #include "config/trajectory_csv.hpp"
-#include "config/yaml_reader.hpp"
 #include "controller/request_validation.hpp"
+#include "helix/io/yaml_reader.hpp"
 
 namespace helix::runtime {
 namespace {

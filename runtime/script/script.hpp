@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "controller/controller_io.hpp"
-#include "controller/trajectory_payload.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace helix::runtime {
 

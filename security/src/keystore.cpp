@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <set>
 
-#include "config/yaml_reader.hpp"
 #include "helix/io/atomic_file.hpp"
 #include "helix/input_error.hpp"
+#include "helix/io/yaml_reader.hpp"
 #include "helix/security/secure_profile.hpp"
 
 namespace helix::security {

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 

@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "config/robot_model_loader.hpp"
 #include "controller/request_validation.hpp"
-#include "controller/trajectory_payload.hpp"
 #include "helix/kinematics/reach.hpp"
+#include "helix/model/robot_model_loader.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace {
 

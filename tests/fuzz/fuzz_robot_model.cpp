@@ -3,10 +3,10 @@
 // hang, unbounded memory) is a finding.
 #include <cstdint>
 
-#include "config/robot_model_loader.hpp"
 #include "fuzz_input_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = helix::fuzz::write_input("model.yaml", data, size);

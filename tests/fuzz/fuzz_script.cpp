@@ -2,11 +2,11 @@
 // loaded request through the controller's request validation for the Panda.
 #include <cstdint>
 
-#include "config/robot_model_loader.hpp"
 #include "controller/request_validation.hpp"
 #include "fuzz_input_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/reach.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "script/script.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

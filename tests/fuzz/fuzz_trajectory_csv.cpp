@@ -9,11 +9,11 @@
 #include <cstdint>
 #include <memory>
 
-#include "config/robot_model_loader.hpp"
 #include "config/trajectory_csv.hpp"
 #include "fuzz_input_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 #include "helix/planners/trajectory_blend.hpp"

@@ -2,7 +2,7 @@
 # (consumer/) found through find_package(helix CONFIG), built and run against it.
 # install_built builds what the install copies (a no-op after a full build), so the test can
 # also run alone: ctest -R install_consumer.
-set(helix_install_test_targets helix helixd helix_calibration helix_config helix_security helix_runtime)
+set(helix_install_test_targets helix helixd helix_model helix_calibration helix_config helix_security helix_runtime)
 foreach(target helixctl helix-sim-driver helix_dds helix_dds_types)
   if(TARGET ${target})
     list(APPEND helix_install_test_targets ${target})

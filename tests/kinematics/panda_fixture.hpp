@@ -5,10 +5,10 @@
 #include <numbers>
 #include <random>
 
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/arm_model.hpp"
 #include "helix/kinematics/lie_group.hpp"
 #include "helix/kinematics/robot_description.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 namespace helix::test {
 

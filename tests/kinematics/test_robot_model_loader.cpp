@@ -1,6 +1,6 @@
 // The robot model file: the good one loads, and each kind of bad file is refused with one
 // error naming the file, the line and the key.
-#include "config/robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 #include <gtest/gtest.h>
 

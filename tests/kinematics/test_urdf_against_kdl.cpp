@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "config/urdf_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 #include "kdl_urdf_reference.hpp"
 
 namespace helix {

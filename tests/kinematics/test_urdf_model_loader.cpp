@@ -8,11 +8,11 @@
 #include <numbers>
 #include <random>
 
-#include "config/robot_model_loader.hpp"
-#include "config/robot_model_writer.hpp"
-#include "config/urdf_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
+#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/robot_model_writer.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 #include "temp_file.hpp"
 
 namespace helix {

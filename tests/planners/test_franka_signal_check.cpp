@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "config/robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "allocation_counter.hpp"
-#include "config/robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include <Eigen/SVD>
 
 #include "helix/kinematics/forward_kinematics.hpp"

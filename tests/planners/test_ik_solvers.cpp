@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/ik_best.hpp"
 #include "helix/planners/ik_dls.hpp"
 #include "helix/planners/ik_newton.hpp"

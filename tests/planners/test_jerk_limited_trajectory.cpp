@@ -17,7 +17,7 @@
 #include <string>
 
 #include "allocation_counter.hpp"
-#include "config/robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/franka_signal_check.hpp"
 
 namespace helix {

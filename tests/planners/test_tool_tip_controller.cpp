@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
 namespace helix {

@@ -9,10 +9,10 @@
 
 #include "backend/simulated_arm.hpp"
 #include "config/daemon_config.hpp"
-#include "config/robot_model_loader.hpp"
 #include "clock/clock.hpp"
 #include "daemon/daemon.hpp"
 #include "helix/kinematics/arm_model.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "loop/stop_flag.hpp"
 #include "script/script.hpp"
 

@@ -9,12 +9,12 @@
 #include <memory>
 #include <random>
 
-#include "controller/trajectory_payload.hpp"
 #include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "helix/planners/joint_trajectory.hpp"
 #include "runtime_test_support.hpp"
 #include "script/script.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace helix::runtime {
 namespace {

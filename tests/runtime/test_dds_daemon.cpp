@@ -27,13 +27,13 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "config/robot_model_loader.hpp"
 #include "dds/dds_client.hpp"
 #include "dds/dds_controller_io.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds_test_support.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/robot_description.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 namespace helix::dds {
 namespace {

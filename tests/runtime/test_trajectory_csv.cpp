@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "temp_file.hpp"
 

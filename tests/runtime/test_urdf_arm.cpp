@@ -11,10 +11,10 @@
 #include <numbers>
 
 #include "config/daemon_config.hpp"
-#include "config/model_source.hpp"
 #include "daemon/daemon.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "daemon_config_text.hpp"
+#include "helix/model/model_source.hpp"
 #include "runtime_test_support.hpp"
 #include "script/script.hpp"
 #include "temp_file.hpp"

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "config/robot_model_loader.hpp"
 #include "helix/input_error.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "temp_file.hpp"
 
 namespace helix::testing {

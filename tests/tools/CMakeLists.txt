@@ -1,7 +1,7 @@
 find_package(EXPAT REQUIRED)
 helix_add_test(test_joint_frames
   SOURCES test_joint_frames.cpp
-  LIBS helix::kinematics helix::config)
+  LIBS helix::kinematics helix::model)
 # Runs the helix binary and the matplotlib script; expat checks that each SVG is well-formed XML.
 helix_add_test(test_plot_command
   SOURCES test_plot_command.cpp

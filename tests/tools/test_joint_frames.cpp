@@ -9,9 +9,9 @@
 #include <random>
 
 #include "allocation_counter.hpp"
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/jacobian.hpp"
 #include "helix/kinematics/robot_description.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "panda_variant_test.hpp"
 
 namespace helix {

@@ -42,8 +42,8 @@
 #include <string>
 #include <vector>
 
-#include "config/model_source.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/model/model_source.hpp"
 #include "helix/planners/ik_analytic.hpp"
 #include "helix/planners/ik_best.hpp"
 #include "helix/planners/ik_dls.hpp"

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "kdl_chain.hpp"
 
 namespace {

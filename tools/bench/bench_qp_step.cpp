@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "config/robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "config/data_files.hpp"
-#include "config/model_source.hpp"
+#include "helix/model/model_source.hpp"
 
 namespace helix::cli {
 

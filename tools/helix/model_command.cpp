@@ -8,9 +8,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "config/model_source.hpp"
-#include "config/robot_model_writer.hpp"
 #include "helix/io/atomic_file.hpp"
+#include "helix/model/model_source.hpp"
+#include "helix/model/robot_model_writer.hpp"
 #include "helix/planners/arm_family.hpp"
 
 namespace helix::cli {

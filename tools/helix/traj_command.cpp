@@ -12,9 +12,9 @@
 
 #include "commands.hpp"
 #include "common/cli_exit.hpp"
-#include "controller/motion_types.hpp"
 #include "helix/io/atomic_file.hpp"
 #include "traj_arm.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::cli {
 namespace {

@@ -18,12 +18,12 @@
 
 #include "common/cli_exit.hpp"
 #include "config/trajectory_csv.hpp"
-#include "controller/motion_types.hpp"
-#include "controller/trajectory_payload.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_client.hpp"
 #include "dds/dds_participant.hpp"
 #include "helix/input_error.hpp"
+#include "types/motion_types.hpp"
+#include "types/trajectory_payload.hpp"
 
 namespace {
 

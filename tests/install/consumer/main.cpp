@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "config/robot_model_loader.hpp"
 #include "helix/kinematics/forward_kinematics.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 8) return 2;

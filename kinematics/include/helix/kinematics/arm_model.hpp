@@ -1,6 +1,6 @@
 // The immutable description of a serial arm in Product-of-Exponentials form.
 //
-// Built once at set-up (see runtime/config for the YAML loader) and never changed; every
+// Built once at set-up (see model/ for the YAML and URDF loaders) and never changed; every
 // algorithm takes it by const reference. The joint count N is a template parameter so that
 // nothing sized by it can allocate.
 #pragma once

@@ -1,7 +1,7 @@
-#include "config/model_source.hpp"
+#include "helix/model/model_source.hpp"
 
-#include "config/robot_model_loader.hpp"
-#include "config/urdf_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 
 namespace helix::config {
 

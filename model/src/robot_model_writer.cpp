@@ -1,4 +1,4 @@
-#include "config/robot_model_writer.hpp"
+#include "helix/model/robot_model_writer.hpp"
 
 #include <cstdio>
 

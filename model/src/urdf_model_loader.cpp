@@ -1,4 +1,4 @@
-#include "config/urdf_model_loader.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>

@@ -1,4 +1,4 @@
-#include "yaml_reader.hpp"
+#include "helix/io/yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 

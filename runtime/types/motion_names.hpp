@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "controller/motion_types.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

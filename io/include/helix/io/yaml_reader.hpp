@@ -1,5 +1,6 @@
 // Checked reading of YAML files: every failure is an InputError naming the file, the line and
-// the full key path (e.g. "joints[3].omega"). Shared by the robot model and daemon loaders.
+// the full key path (e.g. "joints[3].omega"). Shared by the robot model and helixd.yaml
+// loaders, the script reader and the keystore.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "controller/motion_types.hpp"
+#include "types/motion_types.hpp"
 
 namespace helix::runtime {
 

@@ -1,11 +1,11 @@
-#include "robot_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "helix/io/yaml_reader.hpp"
 #include "helix/kinematics/lie_group.hpp"
-#include "yaml_reader.hpp"
 
 namespace helix::config {
 namespace {
