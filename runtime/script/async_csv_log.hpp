@@ -25,7 +25,7 @@
 #include <string>
 #include <thread>
 
-#include "daemon/daemon.hpp"
+#include "loop/tick_observer.hpp"
 #include "script/csv_log.hpp"
 #include "script/rotating_log_file.hpp"
 

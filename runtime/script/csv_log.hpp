@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "daemon/daemon.hpp"
+#include "loop/tick_observer.hpp"
 
 namespace helix::io {
 class AtomicFile;
