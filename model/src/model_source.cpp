@@ -6,7 +6,10 @@
 namespace helix::config {
 
 RobotDescription load_model(const ModelSource& source) {
-  if (is_urdf_file(source.file)) return load_urdf_model(source.file, source.base_link, source.tip_link);
+  using Format = ModelSource::Format;
+  const bool urdf = source.format == Format::kUrdf ||
+                    (source.format == Format::kByContent && is_urdf_file(source.file));
+  if (urdf) return load_urdf_model(source.file, source.base_link, source.tip_link);
   if (!source.base_link.empty() || !source.tip_link.empty()) {
     throw InputError(
         source.file, 0, source.base_link.empty() ? "tip_link" : "base_link",

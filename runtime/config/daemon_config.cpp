@@ -6,8 +6,7 @@
 #include <utility>
 
 #include "helix/io/yaml_reader.hpp"
-#include "helix/model/robot_model_loader.hpp"
-#include "helix/model/urdf_model_loader.hpp"
+#include "helix/model/model_source.hpp"
 
 namespace helix::config {
 namespace {
@@ -83,7 +82,7 @@ void read_urdf_robot_model(const YamlField& m, DaemonConfig& c) {
   c.robot_model_file = resolve(c.source, f.as_string());
   if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
   const std::string base = m.has("base_link") ? m["base_link"].as_string() : "";
-  c.robot = load_urdf_model(c.robot_model_file, base, m["tip_link"].as_string());
+  c.robot = load_model({c.robot_model_file, base, m["tip_link"].as_string(), ModelSource::Format::kUrdf});
   if (!m.has("limits")) return;
   const YamlField l = m["limits"];
   l.expect_only_keys({"acceleration_limit_rad_s2", "acceleration_limit_deg_s2", "jerk_limit_rad_s3", "jerk_limit_deg_s3"});
@@ -257,7 +256,8 @@ DaemonConfig load_daemon_config(const std::string& file) {
     } else {
       c.robot_model_file = resolve(file, f.as_string());
       if (!std::filesystem::exists(c.robot_model_file)) f.fail("no such file: " + c.robot_model_file);
-      c.robot = load_robot_model(c.robot_model_file);  // its own errors name its own file
+      // Its own errors name its own file.
+      c.robot = load_model({.file = c.robot_model_file, .format = ModelSource::Format::kYaml});
     }
     if (c.robot.joints.size() > static_cast<size_t>(kMaxModelJoints)) {
       f.fail("helixd handles 1 to " + std::to_string(kMaxModelJoints) + " joints, the model has " +

@@ -26,7 +26,7 @@
 
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
-#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/model_source.hpp"
 #include "kdl_chain.hpp"
 
 namespace {
@@ -46,7 +46,7 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture out;
-    out.model = make_arm_model<kN>(config::load_robot_model(HELIX_DEFAULT_CONFIG), "flange");
+    out.model = make_arm_model<kN>(config::load_model({.file = HELIX_DEFAULT_CONFIG}), "flange");
     std::mt19937_64 rng(20261212);
     for (size_t k = 0; k < kConfigurations; ++k) {
       JointVector<kN> q;

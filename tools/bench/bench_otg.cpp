@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/model_source.hpp"
 #include "helix/planners/generator_limits.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
@@ -39,8 +39,8 @@ struct Setup {
 const Setup& setup() {
   static const Setup s = [] {
     Setup s;
-    const helix::ArmModel<7> model =
-        helix::make_arm_model<7>(helix::config::load_robot_model(HELIX_SOURCE_DIR "/config/panda-fci.yaml"));
+    const helix::ArmModel<7> model = helix::make_arm_model<7>(
+        helix::config::load_model({.file = HELIX_SOURCE_DIR "/config/panda-fci.yaml"}));
     s.limits = helix::generator_limits(model, "panda-fci.yaml");
     s.q_min = model.q_min_rad;
     s.q_max = model.q_max_rad;

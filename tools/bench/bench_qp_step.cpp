@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/model_source.hpp"
 #include "helix/planners/tool_tip_controller.hpp"
 
 namespace {
@@ -21,7 +21,7 @@ using helix::ReachStatus;
 using helix::Vec3;
 
 void BM_QpStepKeepAxisWall(benchmark::State& state) {
-  const helix::RobotDescription robot = helix::config::load_robot_model(HELIX_DEFAULT_CONFIG);
+  const helix::RobotDescription robot = helix::config::load_model({.file = HELIX_DEFAULT_CONFIG});
   const helix::ArmModel<7> model = helix::make_arm_model<7>(robot, "cylinder");
   helix::ToolTipSettings settings;
   settings.keep_axis = true;

@@ -1,5 +1,7 @@
 // Where a robot model comes from: helix's YAML model file, or a URDF file and the two links
-// that bound the chain in it. The tools take either with the same options.
+// that bound the chain in it. load_model is the one way in: the tools take either file with
+// the same options; helixd.yaml names the format by its key instead (robot_model: FILE for
+// YAML, robot_model: {urdf: FILE, ...} for URDF).
 #pragma once
 
 #include <string>
@@ -9,9 +11,14 @@
 namespace helix::config {
 
 struct ModelSource {
-  std::string file;       // YAML or URDF, told apart by the content (a URDF starts with '<')
-  std::string base_link;  // URDF only; empty: the URDF's root link
-  std::string tip_link;   // URDF only; required there
+  // kByContent: a URDF starts with '<', anything else is helix's YAML. kYaml, kUrdf: the file
+  // is read as that format whatever it holds (a file of the other one fails as malformed).
+  enum class Format { kByContent, kYaml, kUrdf };
+
+  std::string file;         // YAML or URDF
+  std::string base_link{};  // URDF only; empty: the URDF's root link
+  std::string tip_link{};   // URDF only; required there
+  Format format = Format::kByContent;
 };
 
 // Either the whole model is valid or an InputError names the file, line and element.
