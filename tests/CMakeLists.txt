@@ -38,10 +38,17 @@ foreach(area kinematics io planners calibration runtime tools security install r
   endif()
 endforeach()
 
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every #include of the project's own files looks down the layers or sideways, never up
+# (tests/layers/check_layers.py has the table of folders and layers).
+add_test(NAME include_layers
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+    --repo ${PROJECT_SOURCE_DIR})
+
 # Every command in README.md's sh blocks, run as a user would type it (tests/docs/readme_commands.py),
 # helixd on domain 198.
 if(HELIX_BUILD_DAEMON)
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME readme_commands
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
       --repo ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --fixtures ${HELIX_FIXTURES_DIR} --domain 198)
