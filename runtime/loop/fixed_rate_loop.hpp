@@ -15,9 +15,9 @@
 #include <cstdint>
 
 #include "clock/clock.hpp"
-#include "controller/motion_types.hpp"
 #include "loop/latency_histogram.hpp"
 #include "loop/stop_flag.hpp"
+#include "types/motion_types.hpp"
 #include "types/request_kinds.hpp"  // kTickCategories: compute time is kept per request kind
 
 namespace helix::runtime {

@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "controller/motion_names.hpp"
+#include "types/motion_names.hpp"
 #include "dds/conversions.hpp"
 #include "types/request_kinds.hpp"
 

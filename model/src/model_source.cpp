@@ -1,12 +1,15 @@
-#include "config/model_source.hpp"
+#include "helix/model/model_source.hpp"
 
-#include "config/robot_model_loader.hpp"
-#include "config/urdf_model_loader.hpp"
+#include "helix/model/robot_model_loader.hpp"
+#include "helix/model/urdf_model_loader.hpp"
 
 namespace helix::config {
 
 RobotDescription load_model(const ModelSource& source) {
-  if (is_urdf_file(source.file)) return load_urdf_model(source.file, source.base_link, source.tip_link);
+  using Format = ModelSource::Format;
+  const bool urdf = source.format == Format::kUrdf ||
+                    (source.format == Format::kByContent && is_urdf_file(source.file));
+  if (urdf) return load_urdf_model(source.file, source.base_link, source.tip_link);
   if (!source.base_link.empty() || !source.tip_link.empty()) {
     throw InputError(
         source.file, 0, source.base_link.empty() ? "tip_link" : "base_link",
