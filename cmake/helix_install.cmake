@@ -44,8 +44,10 @@ set(helix_runtime_header_excludes "")
 if(NOT TARGET helix_dds)
   set(helix_runtime_header_excludes PATTERN dds EXCLUDE)
 endif()
+# controller_impl.hpp holds the controller's member definitions: compiled into the library
+# for each joint count (controller_N.cpp), never included by a user of it.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/helix/runtime
-  FILES_MATCHING PATTERN "*.hpp" ${helix_runtime_header_excludes})
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "controller_impl.hpp" EXCLUDE ${helix_runtime_header_excludes})
 
 if(TARGET helix_dds)
   install(DIRECTORY ${PROJECT_BINARY_DIR}/runtime/dds/generated/helix/msg/

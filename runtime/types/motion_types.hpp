@@ -22,7 +22,7 @@ inline constexpr double kMinSpeedScale = 1e-3;
 
 enum class IkMethod : uint8_t { kNewton, kTranspose, kRedundancy, kDls, kBest };
 
-struct TrajectoryPayload;  // controller/trajectory_payload.hpp
+struct TrajectoryPayload;  // types/trajectory_payload.hpp
 
 struct Wall {
   std::array<double, 3> normal{};  // allowed side: normal . (p - point) >= 0

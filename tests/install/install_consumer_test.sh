@@ -41,6 +41,13 @@ if [ -x "$prefix/bin/helixctl" ]; then
   expect_in_help "$prefix/share/helix/config/dds/loopback.xml" "$prefix/bin/helixctl"
 fi
 
+# Public headers only: the controller's member definitions are compiled into the library.
+for header in include/helix/model/robot_model_loader.hpp include/helix/runtime/types/request_kinds.hpp \
+              include/helix/runtime/controller/controller.hpp; do
+  [ -e "$prefix/$header" ] || fail "$prefix/$header not installed"
+done
+[ ! -e "$prefix/include/helix/runtime/controller/controller_impl.hpp" ] || fail "controller_impl.hpp installed"
+
 configure=("$cmake_exe" -S "$consumer" -B "$scratch/consumer-build" -DCMAKE_BUILD_TYPE=Release
            -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx")
 [ -n "$launcher" ] && configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
