@@ -40,14 +40,18 @@ endforeach()
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/helix)
 target_link_libraries(helix PRIVATE helix::kinematics helix::planners helix::model helix::calibration
   helix::config helix::security helix::cli_exit)
-target_compile_definitions(helix PRIVATE HELIX_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/panda.yaml"
-  HELIX_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")
+# The build tree's default data, on the few units that name it: a path in a unit's definitions
+# is in its preprocessed text, so ccache would miss that unit in every clone at another path
+# (the eight per-count units above among them).
 # Plots: the C++ side computes, this matplotlib script draws. Debian's python3 has
 # python3-matplotlib; a python3 earlier on PATH (pyenv) may not, hence the absolute path.
 set(HELIX_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib for helix plot")
-target_compile_definitions(helix PRIVATE
-  HELIX_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot/helix_plot.py"
-  HELIX_PLOT_PYTHON="${HELIX_PLOT_PYTHON}")
+set_source_files_properties(helix/main.cpp helix/cli_common.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HELIX_DEFAULT_CONFIG=\"${PROJECT_SOURCE_DIR}/config/panda.yaml\"")
+set_source_files_properties(helix/security_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HELIX_DEFAULT_DDS_PROFILE=\"${PROJECT_SOURCE_DIR}/config/dds/loopback.xml\"")
+set_source_files_properties(helix/plot_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HELIX_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/tools/plot/helix_plot.py\";HELIX_PLOT_PYTHON=\"${HELIX_PLOT_PYTHON}\"")
 
 # helixd, the control daemon; without DDS it still runs --sim-time scripts.
 add_executable(helixd helixd/main.cpp)

@@ -56,21 +56,17 @@ struct MotionReply {
 
 enum class ControllerState : uint8_t { kIdle, kMoving, kHolding, kFault };
 
-struct JointStateSample {
+// One tick of a joint stream: q and dq of joint_count joints. The arm's measured state and the
+// loop's command are the same shape, so they are one type under the two names the code reads.
+struct JointSample {
   uint64_t sequence = 0;
   double time_s = 0.0;
   uint8_t joint_count = 0;
   std::array<double, kMaxJoints> q{};
   std::array<double, kMaxJoints> dq{};
 };
-
-struct JointCommandSample {
-  uint64_t sequence = 0;
-  double time_s = 0.0;
-  uint8_t joint_count = 0;
-  std::array<double, kMaxJoints> q{};
-  std::array<double, kMaxJoints> dq{};
-};
+using JointStateSample = JointSample;    // measured: the arm's q and dq
+using JointCommandSample = JointSample;  // commanded: the loop's q and its backward-difference dq
 
 struct LoopStatistics {
   uint64_t ticks = 0;

@@ -38,11 +38,16 @@ namespace helix::cli::plot {
 // already checks the home origins to 1e-6, so this only catches a bug in the propagation.
 inline constexpr double kOnAxisTolerance = 1e-9;
 
+// The Python and the drawing script a plot runs by default (plot_command.cpp: the one unit
+// built with their paths, so the per-count units compile the same in any clone).
+std::string default_plot_python();
+std::string default_plot_script();
+
 struct RenderOptions {
   ModelOptions model;
   std::string out = "helix_plot";  // writes out.json, out.png, out.svg
-  std::string python = HELIX_PLOT_PYTHON;
-  std::string script = config::data_file("plot/helix_plot.py", HELIX_PLOT_SCRIPT);
+  std::string python = default_plot_python();
+  std::string script = default_plot_script();
   std::string title;
   bool data_only = false;
 };

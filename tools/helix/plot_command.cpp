@@ -16,6 +16,10 @@
 #include "commands.hpp"
 
 namespace helix::cli {
+
+std::string plot::default_plot_python() { return HELIX_PLOT_PYTHON; }
+std::string plot::default_plot_script() { return config::data_file("plot/helix_plot.py", HELIX_PLOT_SCRIPT); }
+
 namespace {
 
 using namespace plot;

@@ -68,6 +68,19 @@ inline AxisState advance(const AxisState& s, double jerk, double t) {
 
 inline AxisState state_at(const JerkSegment& s, double t) { return advance({s.p, s.v, s.a}, s.j, t - s.t0); }
 
+// An axis's state and jerk at t on its `count` (> 0) segments: the last segment that starts at
+// or before t (the first one before it starts, the last one after it ends). The one sampler of
+// the generator's plans and of the waypoint trajectories.
+struct AxisSample {
+  AxisState state;
+  double jerk = 0.0;
+};
+inline AxisSample sample_segments(const JerkSegment* segments, int count, double t) {
+  int k = count - 1;
+  while (k > 0 && segments[k].t0 > t) --k;
+  return {state_at(segments[k], t), segments[k].j};
+}
+
 // Up to Capacity phases of constant jerk, back to back.
 template <int Capacity>
 struct Phases {

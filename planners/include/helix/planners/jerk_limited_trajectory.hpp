@@ -145,14 +145,11 @@ class JerkLimitedTrajectory {
         out.jerk(i) = 0.0;
         continue;
       }
-      int k = count - 1;
-      while (k > 0 && segs[static_cast<size_t>(k)].t0 > t) --k;
-      const otg::JerkSegment& s = segs[static_cast<size_t>(k)];
-      const otg::AxisState x = otg::state_at(s, t);
-      out.q(i) = x.p;
-      out.dq(i) = x.v;
-      out.ddq(i) = x.a;
-      out.jerk(i) = s.j;
+      const otg::AxisSample x = otg::sample_segments(segs.data(), count, t);
+      out.q(i) = x.state.p;
+      out.dq(i) = x.state.v;
+      out.ddq(i) = x.state.a;
+      out.jerk(i) = x.jerk;
     }
     return out;
   }

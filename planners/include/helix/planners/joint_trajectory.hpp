@@ -313,14 +313,11 @@ class JointTrajectory {
           out.ddq(i) = 0.0;
           continue;
         }
-        int m = count - 1;
-        while (m > 0 && cache_[u][static_cast<size_t>(m)].t0 > tau) --m;
-        const otg::JerkSegment& s = cache_[u][static_cast<size_t>(m)];
-        const otg::AxisState state = otg::state_at(s, tau);
-        out.q(i) = state.p;
-        out.dq(i) = state.v;
-        out.ddq(i) = state.a;
-        out.jerk(i) = s.j;
+        const otg::AxisSample x = otg::sample_segments(cache_[u].data(), count, tau);
+        out.q(i) = x.state.p;
+        out.dq(i) = x.state.v;
+        out.ddq(i) = x.state.a;
+        out.jerk(i) = x.jerk;
       }
       return out;
     }

@@ -134,11 +134,8 @@ class LinearPath {
   PathSample s_at(double t) const {
     if (status_ != LinearPathStatus::kOk || !(t > 0.0)) return {0.0, 0.0, 0.0, 0.0};
     if (count_ == 0 || t >= duration_) return {1.0, 0.0, 0.0, 0.0};
-    int m = count_ - 1;
-    while (m > 0 && segments_[static_cast<size_t>(m)].t0 > t) --m;
-    const otg::JerkSegment& seg = segments_[static_cast<size_t>(m)];
-    const otg::AxisState x = otg::state_at(seg, t);
-    return {x.p, x.v, x.a, seg.j};
+    const otg::AxisSample x = otg::sample_segments(segments_.data(), count_, t);
+    return {x.state.p, x.state.v, x.state.a, x.jerk};
   }
 
   // The pose at path parameter s (clamped to [0, 1]).
