@@ -5,18 +5,18 @@ include(GoogleTest)
 add_library(helix_test_support STATIC support/allocation_counter.cpp support/temp_file.cpp)
 target_include_directories(helix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# Real calibration data sets live beside the project (../shared/fixtures) and are read in place,
-# never copied in. Override with -DHELIX_FIXTURES_DIR=... or the environment variable of that name.
+# Real calibration data sets, shipped in tests/fixtures (its README says where they come from).
+# Override with -DHELIX_FIXTURES_DIR=... or the environment variable of that name.
 if(NOT HELIX_FIXTURES_DIR)
   if(DEFINED ENV{HELIX_FIXTURES_DIR})
     set(HELIX_FIXTURES_DIR "$ENV{HELIX_FIXTURES_DIR}")
   else()
-    get_filename_component(HELIX_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/../shared/fixtures" ABSOLUTE)
+    set(HELIX_FIXTURES_DIR "${PROJECT_SOURCE_DIR}/tests/fixtures")
   endif()
 endif()
 if(NOT EXISTS "${HELIX_FIXTURES_DIR}/README.md")
   message(WARNING "helix: calibration fixtures not found at ${HELIX_FIXTURES_DIR}: the calibration "
-                  "tests will fail. Set HELIX_FIXTURES_DIR to the shared/fixtures folder.")
+                  "tests will fail. Set HELIX_FIXTURES_DIR to a folder with pa1/ and handeye/.")
 endif()
 
 # helix_add_test(NAME SOURCES ... LIBS ... [PROPERTIES KEY VALUE ...]): one GoogleTest binary,
@@ -51,6 +51,6 @@ add_test(NAME include_layers
 if(HELIX_BUILD_DAEMON)
   add_test(NAME readme_commands
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
-      --repo ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --fixtures ${HELIX_FIXTURES_DIR} --domain 198)
+      --repo ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --domain 198)
   set_tests_properties(readme_commands PROPERTIES TIMEOUT 900)
 endif()

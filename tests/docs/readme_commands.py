@@ -3,7 +3,7 @@
 
 Each block becomes one bash script (set -euo pipefail), run in order in a scratch copy of the
 repository's layout: config/ copied (helixd.yaml on the test's own DDS domain), build/, docs
-and ../shared/fixtures linked, HOME and /tmp/ moved into the scratch folder, so nothing is
+and tests/ (with the calibration fixtures) linked, HOME and /tmp/ moved into the scratch folder, so nothing is
 written into the tree or outside the scratch folder. What a user would type is run as typed,
 with these rewrites only:
   - `tools/run.sh` (set-up, then helixd) starts helixd directly;
@@ -19,7 +19,7 @@ one that a tool's --help lists (helix, helixd, helixctl, helix-sim-driver and th
 subcommands, walked through CLI11's "Subcommands:" lists; the shell scripts' usage lines), so a
 renamed or removed option cannot stay documented.
 
-Usage: readme_commands.py --repo DIR --build DIR --fixtures DIR --domain D
+Usage: readme_commands.py --repo DIR --build DIR --domain D
 """
 import argparse
 import os
@@ -138,18 +138,16 @@ def undocumented_in_help(readme, build, repo):
     return ["README.md:%d: %s is in no tool's --help" % (n, o) for n, o in documented_options(readme) if o not in known]
 
 
-def scratch_tree(repo, build, fixtures, domain):
+def scratch_tree(repo, build, domain):
     scratch = tempfile.mkdtemp(prefix="helix-readme-")
     root = os.path.join(scratch, "repo")
     os.makedirs(root)
-    os.makedirs(os.path.join(scratch, "shared"))
     os.makedirs(os.path.join(scratch, "home"))
     os.makedirs(os.path.join(scratch, "tmp"))
     shutil.copytree(os.path.join(repo, "config"), os.path.join(root, "config"))
     os.symlink(os.path.abspath(build), os.path.join(root, "build"))
     for name in ("docs", "tools", "idl", "tests"):
         os.symlink(os.path.join(repo, name), os.path.join(root, name))
-    os.symlink(os.path.abspath(fixtures), os.path.join(scratch, "shared", "fixtures"))
     daemon_config = os.path.join(root, "config", "helixd.yaml")
     text = open(daemon_config, encoding="utf-8").read()
     text, count = re.subn(r"domain_id: *0\b", "domain_id: %d" % domain, text)
@@ -163,7 +161,6 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--repo", required=True)
     parser.add_argument("--build", required=True)
-    parser.add_argument("--fixtures", required=True)
     parser.add_argument("--domain", type=int, required=True)
     parser.add_argument("--readme", help="the README to check (default: REPO/README.md)")
     parser.add_argument("--keep", action="store_true", help="keep the scratch folder")
@@ -172,7 +169,7 @@ def main():
     stale = undocumented_in_help(readme, args.build, args.repo)
     for problem in stale:
         print(problem)
-    scratch, root = scratch_tree(args.repo, args.build, args.fixtures, args.domain)
+    scratch, root = scratch_tree(args.repo, args.build, args.domain)
     env = dict(os.environ, HOME=os.path.join(scratch, "home"))
     failures = 0
     commands = 0

@@ -28,7 +28,7 @@ if(TARGET bench_loop)
 endif()
 # The trajectory file of helixctl run-trajectory (runtime/config/trajectory_csv).
 helix_add_test(trajectory_csv_test SOURCES test_trajectory_csv.cpp LIBS helix::config)
-# The demo session's log, byte for byte (tests/runtime/demo_log.sha256).
+# The demo script's log, byte for byte (tests/runtime/demo_log.sha256).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME demo_log_unchanged
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/demo_log_hash.py

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The demo session's log, byte for byte: helixd --sim-time on config/demo-script.yaml must write
+"""The demo script's log, byte for byte: helixd --sim-time on config/demo-script.yaml must write
 the log whose SHA-256 is in tests/runtime/demo_log.sha256. A change of the controller's numbers,
 however small in the ninth decimal, shows here. When a change of behaviour is meant, the new
 hash goes into that file with the reason in the commit."""
