@@ -27,6 +27,7 @@ motion:
 
 watchdog:
   max_consecutive_overruns: 10      # that many late ticks in a row: fault
+  max_loop_gap_s: 0.1               # the loop this late in a row (process stopped, host starved): fault
   stale_state_timeout_s: 0.05       # no joint state from the backend for this long: fault
   tracking_error_limit_rad: 0.1     # measured q this far from the command: fault (never a jump)
 

@@ -20,6 +20,16 @@ struct Descriptor {
   }
 };
 
+// Why a file of this type is not read: a directory, or anything but a regular file. A pipe is
+// refused rather than read: opening it to check it (and closing it) would pair with its writer
+// and throw the writer's data away, and a second open would wait for a writer forever.
+std::string type_reason(const struct stat& st) {
+  if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
+  if (S_ISFIFO(st.st_mode)) return "is a pipe, not a regular file (write it to a file first)";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file (a device or a socket)";
+  return "";
+}
+
 }  // namespace
 
 std::string unreadable_reason(const std::string& path) {
@@ -29,7 +39,7 @@ std::string unreadable_reason(const std::string& path) {
     if (errno == ENOENT) return "no such file";
     return std::string("cannot open: ") + std::strerror(errno);
   }
-  if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
+  if (std::string reason = type_reason(st); !reason.empty()) return reason;
   const Descriptor d{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (d.fd < 0) return std::string("cannot open: ") + std::strerror(errno);
   return "";
@@ -40,19 +50,28 @@ void require_readable_file(const std::string& path, const std::string& field) {
 }
 
 std::string read_text_file(const std::string& path, size_t max_bytes, const std::string& what) {
-  require_readable_file(path);
-  const Descriptor d{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-  if (d.fd < 0) throw InputError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
+  if (path.empty()) throw InputError(path, 0, "", "no file name given");
+  struct stat named {};
+  if (::stat(path.c_str(), &named) == 0) {
+    // Refused before any open: opening a pipe would pair with its writer.
+    if (std::string reason = type_reason(named); !reason.empty()) throw InputError(path, 0, "", reason);
+  }
+  // One descriptor checked and read, so the file read is the file checked. O_NONBLOCK: a pipe
+  // named here must not block the open (it is refused below).
+  const Descriptor d{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
+  if (d.fd < 0) {
+    throw InputError(path, 0, "", errno == ENOENT ? std::string("no such file") : std::string("cannot open: ") + std::strerror(errno));
+  }
   const auto too_large = [&](const std::string& size) {
     throw InputError(path, 0, "",
                      "is " + size + " bytes; " + what + " may have at most " + std::to_string(max_bytes));
   };
   struct stat st {};
-  if (::fstat(d.fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<size_t>(st.st_size) > max_bytes) {
-    too_large(std::to_string(st.st_size));
-  }
-  // Read with the cap applied to what arrives, too: a pipe or a file growing meanwhile has no
-  // trustworthy size.
+  if (::fstat(d.fd, &st) != 0) throw InputError(path, 0, "", std::string("cannot stat: ") + std::strerror(errno));
+  if (std::string reason = type_reason(st); !reason.empty()) throw InputError(path, 0, "", reason);
+  if (static_cast<size_t>(st.st_size) > max_bytes) too_large(std::to_string(st.st_size));
+  // Read with the cap applied to what arrives, too: a file growing meanwhile has no trustworthy
+  // size.
   std::string content;
   char buffer[1 << 14];
   while (true) {

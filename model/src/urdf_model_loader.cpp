@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "helix/kinematics/lie_group.hpp"
@@ -105,6 +107,54 @@ void check_numbers(const std::string& file, const tinyxml2::XMLElement& joint, c
   }
 }
 
+// The numbers of one attribute, already checked by check_numbers; empty when it is absent.
+std::vector<double> numbers_of(const tinyxml2::XMLElement* e, const char* attribute_name) {
+  std::vector<double> out;
+  const char* value = e == nullptr ? nullptr : e->Attribute(attribute_name);
+  if (value == nullptr) return out;
+  std::istringstream in(value);
+  for (std::string token; in >> token;) out.push_back(std::strtod(token.c_str(), nullptr));
+  return out;
+}
+
+// The farthest a joint may sit from its parent's frame. No arm's offsets come near it, and up to
+// it the home pose and the screw axes' moments (offset times axis, summed along the chain) stay
+// far from overflow.
+constexpr double kMaxOriginOffsetM = 1000.0;
+
+std::string quoted_offset(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+// Finite numbers liburdfdom takes but an arm cannot have: an axis whose squared length
+// overflows or vanishes (liburdfdom's normalisation turns it into a zero axis: a joint that moves
+// nothing), and an offset beyond any cell.
+void check_axis_and_origin(const std::string& file, const tinyxml2::XMLElement& joint, const std::string& name) {
+  const tinyxml2::XMLElement* axis = joint.FirstChildElement("axis");
+  const std::vector<double> a = numbers_of(axis, "xyz");
+  if (a.size() == 3) {
+    const double squared = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    if (squared == 0.0) {
+      throw InputError(file, axis->GetLineNum(), joint_field(name, "axis"), "a zero axis (xyz must give a direction)");
+    }
+    if (!std::isfinite(squared) || squared < 1e-18) {
+      throw InputError(file, axis->GetLineNum(), joint_field(name, "axis"),
+                       std::string(std::isfinite(squared) ? "xyz: too short to normalise (its squared length underflows)"
+                                                          : "xyz: too long to normalise (its squared length overflows)") +
+                           "; give a direction of about unit length (e.g. 0 0 1)");
+    }
+  }
+  const tinyxml2::XMLElement* origin = joint.FirstChildElement("origin");
+  for (const double v : numbers_of(origin, "xyz")) {
+    if (std::abs(v) > kMaxOriginOffsetM) {
+      throw InputError(file, origin->GetLineNum(), joint_field(name, "origin"),
+                       "xyz: an offset of " + quoted_offset(v) + " m; a joint sits within 1000 m of its parent's frame");
+    }
+  }
+}
+
 // The structural checks liburdfdom makes without saying where (or does not make at all): the
 // top element, joint types, the links a joint names, one parent per link, no loop. Returns the
 // lines of every link and joint for the later messages.
@@ -112,6 +162,14 @@ ElementLines check_structure(const std::string& file, const std::string& text) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw InputError(file, doc.ErrorLineNum(), "", std::string("not XML: ") + doc.ErrorStr());
+  }
+  for (const tinyxml2::XMLNode* node = doc.FirstChild(); node != nullptr; node = node->NextSibling()) {
+    const tinyxml2::XMLUnknown* unknown = node->ToUnknown();
+    if (unknown != nullptr && std::string_view(unknown->Value()).substr(0, 7) == "DOCTYPE") {
+      // liburdfdom reads no DTD and then says only that it found no <robot>.
+      throw InputError(file, unknown->GetLineNum(), "",
+                       "a document type declaration (<!DOCTYPE ...>): URDF has none; remove it");
+    }
   }
   const tinyxml2::XMLElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Name()) != "robot") {
@@ -148,6 +206,7 @@ ElementLines check_structure(const std::string& file, const std::string& text) {
     check_numbers(file, *j, name, "origin", {"xyz", "rpy"}, 3);
     check_numbers(file, *j, name, "axis", {"xyz"}, 3);
     check_numbers(file, *j, name, "limit", {"lower", "upper", "velocity", "effort"}, 1);
+    check_axis_and_origin(file, *j, name);
     const std::string type = attribute(*j, "type");
     if (kTypes.count(type) == 0) {
       throw InputError(file, j->GetLineNum(), joint_field(name),
@@ -429,10 +488,16 @@ RobotDescription load_urdf_model(const std::string& file, const std::string& bas
   robot.M_flange = M_tip;
   reader.collect_tools(model->getLink(tip_link), Mat4::Identity(), M_tip, robot.tools);
   robot.default_tool = tip_link;
+  // ROS 2 names the joints and the base frame as the URDF does: robot_state_publisher and MoveIt
+  // read the same file.
+  for (const JointDescription& j : robot.joints) robot.ros_joint_names.push_back(j.name);
+  robot.ros_base_link = base;
   return robot;
 }
 
 bool is_urdf_file(const std::string& file) {
+  // By name first: a file called .urdf that is not XML must be told so, not read as YAML.
+  if (file.size() >= 5 && file.compare(file.size() - 5, 5, ".urdf") == 0) return true;
   std::ifstream in(file);
   char c = 0;
   while (in.get(c)) {

@@ -163,9 +163,11 @@ void read_motion(const YamlField& m, DaemonConfig& c) {
 }
 
 void read_watchdog(const YamlField& w, DaemonConfig& c) {
-  w.expect_only_keys({"max_consecutive_overruns", "stale_state_timeout_s", "tracking_error_limit_rad"});
+  w.expect_only_keys({"max_consecutive_overruns", "max_loop_gap_s", "stale_state_timeout_s", "tracking_error_limit_rad"});
   require_keys(w, {"max_consecutive_overruns", "stale_state_timeout_s", "tracking_error_limit_rad"});
   if (w.has("max_consecutive_overruns")) c.max_consecutive_overruns = read_positive_int(w["max_consecutive_overruns"]);
+  // Optional (files written before it existed load with the default, 0.1 s).
+  if (w.has("max_loop_gap_s")) c.max_loop_gap_s = w["max_loop_gap_s"].as_positive_double();
   if (w.has("stale_state_timeout_s")) c.stale_state_timeout_s = w["stale_state_timeout_s"].as_positive_double();
   if (w.has("tracking_error_limit_rad")) {
     c.tracking_error_limit_rad = w["tracking_error_limit_rad"].as_positive_double();

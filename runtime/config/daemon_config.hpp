@@ -70,6 +70,8 @@ struct DaemonConfig {
 
   // Watchdog.
   int max_consecutive_overruns = 10;
+  // The loop late by this much in a row (the process stopped, the host starved it): fault.
+  double max_loop_gap_s = 0.1;
   double stale_state_timeout_s = 0.05;
   // Measured q farther than this from the last command (any joint): fault, and the faulted
   // command restarts from the measured q instead of pulling the arm back to the old command.

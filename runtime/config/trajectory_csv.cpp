@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "helix/input_error.hpp"
+#include "helix/quoted_token.hpp"
 #include "helix/io/input_file.hpp"
 
 namespace helix::config {
@@ -59,7 +60,7 @@ Layout parse_header(const std::string& file, int line, std::string_view text, in
   };
   layout.joints = joints_named("q", k);
   if (layout.joints == 0) {
-    const std::string got = k < names.size() ? std::string(names[k]) : std::string();
+    const std::string got = k < names.size() ? std::string(names[k].substr(0, kQuotedTokenMaxChars)) : std::string();
     throw InputError(file, line, got.empty() ? "q1" : got,
                      "expected the header t,q1..qN[,dq1..dqN][,ddq1..ddqN] ('t' optional); column " +
                          std::to_string(k + 1) + " should be 'q1'");
@@ -75,8 +76,9 @@ Layout parse_header(const std::string& file, int line, std::string_view text, in
     const int n = joints_named(prefix, k);
     if (n != layout.joints) {
       const std::string expected = std::string(prefix) + std::to_string(n + 1);
-      const std::string got = k + static_cast<size_t>(n) < names.size() ? std::string(names[k + static_cast<size_t>(n)])
-                                                                          : std::string();
+      const std::string got = k + static_cast<size_t>(n) < names.size()
+                                  ? std::string(names[k + static_cast<size_t>(n)].substr(0, kQuotedTokenMaxChars))
+                                  : std::string();
       throw InputError(file, line, got.empty() ? expected : got,
                        "expected column '" + expected + "' here (" + std::to_string(layout.joints) +
                            " joints: q, then dq, then ddq)");
@@ -85,7 +87,7 @@ Layout parse_header(const std::string& file, int line, std::string_view text, in
     ++layout.blocks;
   }
   if (k != names.size()) {
-    throw InputError(file, line, std::string(names[k]),
+    throw InputError(file, line, std::string(names[k].substr(0, kQuotedTokenMaxChars)),
                      "unexpected column (expected t,q1..qN[,dq1..dqN][,ddq1..ddqN])");
   }
   for (std::string_view name : names) layout.names.emplace_back(name);
@@ -95,11 +97,12 @@ Layout parse_header(const std::string& file, int line, std::string_view text, in
 double parse_cell(const std::string& file, int line, const std::string& column, std::string_view cell) {
   const std::string text(cell);
   char* end = nullptr;
-  errno = 0;
   const double value = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
   if (text.empty()) throw InputError(file, line, column, "empty cell: expected a number");
-  if (*end != '\0' || errno == ERANGE || !std::isfinite(value)) {
-    throw InputError(file, line, column, "expected a finite number, got '" + text + "'");
+  // Overflow reads as inf and is refused; an underflow (1e-310) is a number as the model's
+  // readers take it, rounded to the nearest double.
+  if (*end != '\0' || !std::isfinite(value)) {
+    throw InputError(file, line, column, "expected a finite number, got " + quoted_token(text));
   }
   return value;
 }
@@ -108,6 +111,9 @@ double parse_cell(const std::string& file, int line, const std::string& column, 
 
 TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints) {
   const std::string text = io::read_text_file(file, kMaxTrajectoryFileBytes, "a trajectory file");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
+    throw InputError(file, 1, "", "starts with a UTF-8 byte order mark (invisible in most editors): save it without one");
+  }
   TrajectoryCsv out;
   out.file = file;
   Layout layout;
@@ -122,6 +128,10 @@ TrajectoryCsv read_trajectory_csv(const std::string& file, int expected_joints) 
     ++line;
     const std::string_view body = content(raw);
     if (body.empty()) continue;
+    if (eol == std::string::npos) {
+      // A file still being written ends mid-row: 0.15 would be read as 0.1.
+      throw InputError(file, line, "row", "the last line has no newline (is the file still being written?): end it with one");
+    }
     if (!have_header) {
       layout = parse_header(file, line, body, expected_joints);
       have_header = true;

@@ -98,9 +98,10 @@ class Controller {
   void brake_to_rest();  // from the commanded state
 
   [[gnu::format(printf, 2, 3)]] void enter_fault(const char* format, ...);
-  void reply(uint32_t id, ReplyKind kind, const Reason* reason = nullptr);
+  void reply(uint32_t id, ReplyKind kind, const Reason* reason = nullptr, bool superseded = false);
   [[gnu::format(printf, 4, 5)]] void reply_text(uint32_t id, ReplyKind kind, const char* format, ...);
-  void finish_active(ReplyKind kind, const char* reason_or_null);
+  // superseded: a later request took over (MotionReply::superseded).
+  void finish_active(ReplyKind kind, const char* reason_or_null, bool superseded = false);
   Vec3 tip_position(const JointVector<N>& q) const;
   double distance_to_go() const;
   int category() const;

@@ -113,6 +113,14 @@ int Controller<N>::update(const TickContext& context) {
     enter_fault("%d consecutive overruns (limit %d)", context.counters->consecutive_overruns,
                 config_.max_consecutive_overruns);
   }
+  if (context.counters != nullptr) {
+    // One long stall is one overrun: the arm went uncommanded for all of it all the same.
+    const double gap_s = static_cast<double>(context.counters->consecutive_missed_periods) * context.period_s;
+    if (gap_s >= config_.max_loop_gap_s) {
+      enter_fault("the loop missed %lld periods (%.3f s, limit %.3f s): the arm went uncommanded",
+                  static_cast<long long>(context.counters->consecutive_missed_periods), gap_s, config_.max_loop_gap_s);
+    }
+  }
   if (initialised_) {
     take_requests();
 
@@ -251,7 +259,7 @@ void Controller<N>::handle_request(const MotionRequest& request) {
     set_reason(why, "%s by request %u (%s)",
                uses(request.kind, kBrakes) ? "stopped" : "preempted",
                static_cast<unsigned>(request.id), to_string(request.kind));
-    finish_active(ReplyKind::kFailed, why.data());
+    finish_active(ReplyKind::kFailed, why.data(), /*superseded=*/true);
   }
   reply(request.id, ReplyKind::kAccepted);
   start_active(request);
@@ -360,11 +368,11 @@ void Controller<N>::check_completion() {
 }
 
 template <int N>
-void Controller<N>::finish_active(ReplyKind kind, const char* reason_or_null) {
+void Controller<N>::finish_active(ReplyKind kind, const char* reason_or_null, bool superseded) {
   if (!active_) return;
   Reason reason{};
   if (reason_or_null != nullptr) detail::copy_reason(reason, reason_or_null);
-  reply(active_->request.id, kind, &reason);
+  reply(active_->request.id, kind, &reason, superseded);
   const bool was_stop = std::holds_alternative<StopMove<N>>(active_->motion);
   if (active_->settling) {
     rest_.hold(active_->q_goal);
@@ -395,10 +403,11 @@ void Controller<N>::enter_fault(const char* format, ...) {
 }
 
 template <int N>
-void Controller<N>::reply(uint32_t id, ReplyKind kind, const Reason* reason) {
+void Controller<N>::reply(uint32_t id, ReplyKind kind, const Reason* reason, bool superseded) {
   MotionReply r;
   r.request_id = id;
   r.kind = kind;
+  r.superseded = superseded;
   if (reason != nullptr) r.reason = *reason;
   io_.publish_reply(r);
 }

@@ -47,6 +47,11 @@ inline constexpr double kLinearTrackingLimit_rad = 10e-3;   // measured rotation
 inline constexpr double kLinearSingularSigma = 5e-3;        // smallest singular value of J_s: singular
 inline constexpr double kLinearIkTolerance = 1e-10;         // |pose error twist| at every tick
 inline constexpr double kLinearNullSpaceShare = 0.5;        // of the last joint's way to mid-range
+// Lines shorter than this drift the last joint by (duration / it)^3 of the full share: the
+// drift follows the path parameter, whose jerk grows as 1/duration^3, so the drift's jerk stays
+// bounded however short the line (a line of 0.35 um once moved joint 1 at 3366 times its jerk
+// limit in its single tick).
+inline constexpr double kLinearNullSpaceFullDuration_s = 1.0;
 
 enum class LinearPlanStatus : uint8_t {
   kOk,
@@ -151,6 +156,8 @@ class LinearPlanning final : public OffLoopJob {
     ticks_ = static_cast<size_t>(ticks);
     const int last = N - 1;
     const double mid_last = 0.5 * (q_min_(last) + q_max_(last));
+    const double drift_share =
+        kLinearNullSpaceShare * std::pow(std::min(1.0, path_.duration() / kLinearNullSpaceFullDuration_s), 3);
     JointVector<N> q = q_start_, q1 = q_start_, q2 = q_start_, q3 = q_start_;
     double s_prev = 0.0;
     for (size_t m = 1; m <= ticks_; ++m) {
@@ -158,10 +165,10 @@ class LinearPlanning final : public OffLoopJob {
       const Mat4 T_d = path_.pose_at(s);
       Mat4 T;
       Jacobian<N> J;
-      // The null-space share of this tick: the last joint moves kLinearNullSpaceShare of its
-      // way to mid-range over the whole line, as s does.
+      // The null-space share of this tick: the last joint moves drift_share of its way to
+      // mid-range over the whole line, as s does.
       JointVector<N> z = JointVector<N>::Zero();
-      if (N > 6) z(last) = kLinearNullSpaceShare * (s - s_prev) * (mid_last - q(last));
+      if (N > 6) z(last) = drift_share * (s - s_prev) * (mid_last - q(last));
       s_prev = s;
       bool converged = false;
       for (int iteration = 0; iteration < 8 && !converged; ++iteration) {

@@ -77,6 +77,7 @@ void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
   out.refused_requests(counters.refused_requests);
   out.signal_violations(in.signal_violations);
   out.ros2_trajectories_refused(counters.ros2_trajectories_refused);
+  out.ros2_trajectories_superseded(counters.ros2_trajectories_superseded);
 }
 
 void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCounters& counters) {
@@ -105,6 +106,7 @@ void from_idl(const msg::ControllerStatus& in, ControllerStatus& out, BridgeCoun
   counters.rejected_requests = in.rejected_requests();
   counters.refused_requests = in.refused_requests();
   counters.ros2_trajectories_refused = in.ros2_trajectories_refused();
+  counters.ros2_trajectories_superseded = in.ros2_trajectories_superseded();
 }
 
 void to_idl(const MotionReply& in, msg::MotionReply& out) {

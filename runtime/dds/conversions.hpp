@@ -32,6 +32,10 @@ using runtime::Reason;
 using runtime::ReplyKind;
 using runtime::RequestKind;
 
+// Request ids from here on are helixd's own (the requests it makes of ROS 2 trajectories); a
+// client picks its ids below, and helixd rejects a client's request with one of its own.
+inline constexpr uint32_t kFirstDaemonRequestId = 0xF0000000u;
+
 void to_idl(const JointStateSample& in, uint64_t stamp_monotonic_ns, msg::JointState& out);
 bool from_idl(const msg::JointState& in, JointStateSample& out);  // false: count > kMaxJoints
 void to_idl(const JointCommandSample& in, uint64_t stamp_monotonic_ns, msg::JointCommand& out);
@@ -42,6 +46,7 @@ struct BridgeCounters {
   uint64_t rejected_requests = 0;
   uint64_t refused_requests = 0;  // by Fast DDS: the request reader's history was full
   uint64_t ros2_trajectories_refused = 0;
+  uint64_t ros2_trajectories_superseded = 0;  // replaced by the next one, or stopped
 };
 void to_idl(const ControllerStatus& in, const BridgeCounters& counters,
             msg::ControllerStatus& out);

@@ -63,6 +63,8 @@ DdsControllerIo::DdsControllerIo(DdsParticipant& participant, const Ros2Settings
                                 request_reader_qos(), &request_listener_,
                                 fdds::StatusMask::data_available()),
                             "the motion_request reader");
+  set_reason(reserved_id_, "request ids from " + std::to_string(kRos2FirstRequestId) +
+                               " on are helixd's own (ROS 2 trajectories): pick a smaller one");
   set_reason(slots_full_, "busy, " + std::to_string(kTrajectorySlots) + " trajectories wait for the loop");
   trajectory_reader_ = checked(
       participant_.subscriber().create_datareader(
@@ -183,14 +185,21 @@ void DdsControllerIo::forward_loop_samples() {
       refused_.store(static_cast<uint64_t>(refused.total_count), std::memory_order_relaxed);
     }
     const uint64_t ros2_refused = ros2_joint_trajectory_ ? ros2_joint_trajectory_->refusals() : 0;
-    to_idl(status, {dropped_samples(), rejected_requests(), refused_requests(), ros2_refused}, status_msg_);
+    const uint64_t ros2_superseded = ros2_joint_trajectory_ ? ros2_joint_trajectory_->supersessions() : 0;
+    to_idl(status, {dropped_samples(), rejected_requests(), refused_requests(), ros2_refused, ros2_superseded},
+           status_msg_);
     status_writer_->write(&status_msg_);
   }
   runtime::MotionReply reply;
   while (reply_queue_.pop(reply)) {
-    const bool refusal = reply.kind == ReplyKind::kRejected || reply.kind == ReplyKind::kFailed;
-    if (ros2_joint_trajectory_ && refusal && reply.request_id >= kRos2FirstRequestId) {
-      ros2_joint_trajectory_->refused(reply.reason.data());
+    const bool ended_early = reply.kind == ReplyKind::kRejected || reply.kind == ReplyKind::kFailed;
+    if (ros2_joint_trajectory_ && ended_early && reply.request_id >= kRos2FirstRequestId) {
+      // A trajectory replaced by the next one (a planner streaming) or stopped was not refused.
+      if (reply.superseded) {
+        ros2_joint_trajectory_->superseded();
+      } else {
+        ros2_joint_trajectory_->refused(reply.reason.data());
+      }
     }
     write_reply(reply);
   }
@@ -214,7 +223,9 @@ void DdsControllerIo::admit(const msg::MotionRequest& wire, const GuidPrefix& cl
   }
   runtime::MotionRequest request;
   Reason why{};
-  if (!from_idl(wire, request, why)) {
+  if (wire.id() >= kRos2FirstRequestId) {
+    reject(wire.id(), reserved_id_);
+  } else if (!from_idl(wire, request, why)) {
     reject(wire.id(), why);
   } else if (!request_queue_.push(request)) {
     reject(request.id, queue_full_);
@@ -282,6 +293,10 @@ bool DdsControllerIo::take_trajectories(int at_most) {
     if (!info.valid_data) continue;
     // helixctl pings before it sends (its reply reader is matched by then), so a trajectory is
     // never parked: parking would hold a 51 KB sample per client.
+    if (trajectory_msg_.id() >= kRos2FirstRequestId) {
+      reject(trajectory_msg_.id(), reserved_id_);
+      continue;
+    }
     if (!trajectory_slot_free()) {
       reject(trajectory_msg_.id(), slots_full_);
       continue;

@@ -22,8 +22,9 @@
 // rt/<controller>/joint_trajectory (Ros2JointTrajectory: read into the trajectory slots as
 // requests with ids from kRos2FirstRequestId up, whose refusals it counts).
 //
-// Request ids: a client picks its own (helixctl: random); ids from kRos2FirstRequestId on
-// belong to ROS 2 trajectories.
+// Request ids: a client picks its own (helixctl: random, below kRos2FirstRequestId); ids from
+// kRos2FirstRequestId on are helixd's own, for ROS 2 trajectories. A client's request with such
+// an id is rejected, so a reply's id alone says whose it is.
 #pragma once
 
 #include <array>
@@ -60,7 +61,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   static constexpr std::chrono::milliseconds kMatchWait{2000};
   // Trajectories taken from DDS the loop has not yet polled past (about 51 KB each).
   static constexpr size_t kTrajectorySlots = 4;
-  static constexpr uint32_t kRos2FirstRequestId = 0xF0000000u;
+  static constexpr uint32_t kRos2FirstRequestId = kFirstDaemonRequestId;
 
   // Set-up: creates the writers, the reader and the DDS thread; throws InputError. ros2:
   // publish rt/joint_states too (null: helix's own topics only).
@@ -151,6 +152,7 @@ class DdsControllerIo final : public runtime::ControllerIo {
   std::atomic<uint64_t> trajectories_released_{0};  // written by the loop
   bool holding_trajectory_ = false;                 // loop: the last polled request had one
   Reason queue_full_{};  // the rejection of a request the loop's queue has no room for
+  Reason reserved_id_{};  // the rejection of a client's request with an id of helixd's own
   struct Parked {
     msg::MotionRequest wire;
     GuidPrefix client;

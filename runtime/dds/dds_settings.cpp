@@ -1,11 +1,16 @@
 #include "dds/dds_settings.hpp"
 
 #include <cstdlib>
+#include <fastdds/dds/log/Log.hpp>
 #include <filesystem>
 
 #include "helix/input_error.hpp"
 
 namespace helix::dds {
+
+void show_fast_dds_log(bool shown) {
+  if (!shown) eprosima::fastdds::dds::Log::ClearConsumers();
+}
 
 void validate(const DdsSettings& settings) {
   if (settings.domain_id < 0 || settings.domain_id > kMaxDomainId) {

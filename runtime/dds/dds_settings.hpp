@@ -27,6 +27,11 @@ void validate(const DdsSettings& settings);
 // that is not an integer in 0..232 throws InputError naming ROS_DOMAIN_ID.
 bool apply_ros_domain_id(DdsSettings& settings);
 
+// Fast DDS's own log (coloured lines on stdout: about ten "[SECURITY Error]" lines for one
+// refused command) is off unless shown, so that each refusal is the one helix line naming its
+// cause. The tools' --dds-log shows it; a process that never calls this keeps Fast DDS's default.
+void show_fast_dds_log(bool shown);
+
 // "<prefix>/<leaf>", e.g. "helix/joint_state".
 std::string topic_name(const DdsSettings& settings, const std::string& leaf);
 

@@ -9,6 +9,7 @@
 
 #include "dds/qos.hpp"
 #include "helix/input_error.hpp"
+#include "helix/quoted_token.hpp"
 #include "trajectory_msgs/msg/JointTrajectoryPubSubTypes.h"
 
 namespace helix::dds {
@@ -58,18 +59,18 @@ bool to_payload(const trajectory_msgs::msg::JointTrajectory& in, const std::vect
     size_t j = 0;
     while (j < n && joint_names[j] != in.joint_names()[c]) ++j;
     if (j == n) {
-      why = "unknown joint '" + in.joint_names()[c] + "'";
+      why = "unknown joint " + quoted_token(in.joint_names()[c]);
       return false;
     }
     if (column[j] != SIZE_MAX) {
-      why = "joint '" + in.joint_names()[c] + "' named twice";
+      why = "joint " + quoted_token(in.joint_names()[c]) + " named twice";
       return false;
     }
     column[j] = c;
   }
   for (size_t j = 0; j < n; ++j) {
     if (column[j] == SIZE_MAX) {
-      why = "joint '" + joint_names[j] + "' missing";
+      why = "joint " + quoted_token(joint_names[j]) + " missing";
       return false;
     }
   }

@@ -54,10 +54,14 @@ class Ros2JointTrajectory {
   Take take(runtime::TrajectoryPayload& out);
   // DDS thread: a request from this topic that the daemon refused (rejected or failed).
   void refused(const char* reason);
+  // DDS thread: a request from this topic that a later request replaced or a stop ended (not a
+  // refusal, not printed: a planner streaming trajectories replaces each with the next).
+  void superseded() { supersessions_.fetch_add(1, std::memory_order_relaxed); }
 
   bool reading() const { return reader_ != nullptr; }
   const std::string& topic() const { return topic_; }
   uint64_t refusals() const { return refusals_.load(std::memory_order_relaxed); }
+  uint64_t supersessions() const { return supersessions_.load(std::memory_order_relaxed); }
 
  private:
   DdsParticipant& participant_;
@@ -66,6 +70,7 @@ class Ros2JointTrajectory {
   fdds::DataReader* reader_ = nullptr;
   trajectory_msgs::msg::JointTrajectory message_;
   std::atomic<uint64_t> refusals_{0};
+  std::atomic<uint64_t> supersessions_{0};
 };
 
 }  // namespace helix::dds

@@ -14,6 +14,7 @@ void LoopCounters::clear() {
   missed_deadlines = 0;
   log_records_dropped = 0;
   consecutive_overruns = 0;
+  consecutive_missed_periods = 0;
   wakeup_latency.clear();
   compute.clear();
   for (auto& h : compute_by_category) h.clear();
@@ -66,8 +67,10 @@ uint64_t FixedRateLoop::run(LoopTask& task, const StopFlag& stop, uint64_t max_t
       ++counters_.overruns;
       ++(end_ns - wake_ns > period_ns_ ? counters_.compute_overruns : counters_.late_wake_overruns);
       ++counters_.consecutive_overruns;
+      counters_.consecutive_missed_periods += missed;
     } else {
       counters_.consecutive_overruns = 0;
+      counters_.consecutive_missed_periods = 0;
     }
   }
   return run_ticks;

@@ -31,6 +31,9 @@ struct LoopCounters {
   uint64_t missed_deadlines = 0;    // deadlines skipped because of overruns
   uint64_t log_records_dropped = 0;  // per-tick log records the logging thread had no room for
   int consecutive_overruns = 0;
+  // Periods skipped since the last punctual tick: one overrun of a loop stopped for 2 s (SIGSTOP,
+  // a swapped-out host) skips 2000 at 1 kHz, which consecutive_overruns counts as 1.
+  int64_t consecutive_missed_periods = 0;
   LatencyHistogram wakeup_latency;
   LatencyHistogram compute;                                   // every tick
   std::array<LatencyHistogram, kTickCategories> compute_by_category;

@@ -14,6 +14,10 @@ namespace helix::runtime {
 RotatingLogFile::RotatingLogFile(std::string path, std::string header, uint64_t max_bytes)
     : path_(std::move(path)), header_(std::move(header)), max_bytes_(max_bytes) {
   if (!open_new()) {
+    if (error_ == ELOOP) {
+      // O_NOFOLLOW's refusal: writing through a link would truncate whatever it points at.
+      throw InputError(path_, 0, "", "is a symbolic link; not replaced (give the path of the file itself)");
+    }
     throw InputError(path_, 0, "", "cannot " + failed_step_ + " the log file: " + std::strerror(error_));
   }
 }
@@ -29,7 +33,7 @@ void RotatingLogFile::fault(const char* step, int error) {
 }
 
 bool RotatingLogFile::open_new() {
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
   if (fd_ < 0) {
     fault("open", errno);
     return false;

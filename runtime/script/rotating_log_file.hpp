@@ -20,7 +20,8 @@ namespace helix::runtime {
 
 class RotatingLogFile {
  public:
-  // Creates (or truncates) path and writes the header; InputError(path) when it cannot.
+  // Creates (or truncates) path and writes the header; InputError(path) when it cannot, and when
+  // path is a symbolic link (dangling or not: the link is never followed).
   RotatingLogFile(std::string path, std::string header, uint64_t max_bytes);
   ~RotatingLogFile();
   RotatingLogFile(const RotatingLogFile&) = delete;

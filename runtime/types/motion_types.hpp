@@ -52,6 +52,10 @@ struct MotionReply {
   uint32_t request_id = 0;
   ReplyKind kind = ReplyKind::kAccepted;
   Reason reason{};
+  // kFailed because a later request took over (preempted, or stopped by stop): the request
+  // was not refused. Not on the wire (the reason says so); the DDS side counts such ROS 2
+  // trajectories apart from the refused ones.
+  bool superseded = false;
 };
 
 enum class ControllerState : uint8_t { kIdle, kMoving, kHolding, kFault };

@@ -12,6 +12,7 @@
 #include "helix/io/atomic_file.hpp"
 #include "helix/input_error.hpp"
 #include "helix/io/yaml_reader.hpp"
+#include "helix/security/profile_check.hpp"
 #include "helix/security/secure_profile.hpp"
 
 namespace helix::security {
@@ -50,6 +51,9 @@ fs::path under(const fs::path& path, const Layout& layout, const fs::path& build
 
 void write(const fs::path& path, const std::string& content, FileAccess access = FileAccess::kShared) {
   write_file_atomically(path.string(), content, access);
+  // 0644 whatever the umask: with 002 (user private groups) the files would be group-writable,
+  // which the profile check refuses.
+  if (access == FileAccess::kShared) ::chmod(path.c_str(), 0644);
 }
 
 void make_directory(const fs::path& path, mode_t mode) {
@@ -88,11 +92,11 @@ void check_prefix(const std::string& prefix) {
   }
 }
 
-Authority make_authority(const std::string& common_name, int days) {
+Authority make_authority(const std::string& common_name, const Validity& validity) {
   Authority authority;
   authority.key = generate_key();
   authority.certificate =
-      make_ca_certificate(authority.key, {"certificate authority", common_name}, validity_for_days(days));
+      make_ca_certificate(authority.key, {"certificate authority", common_name}, validity);
   return authority;
 }
 
@@ -130,6 +134,8 @@ Authority read_authority(const fs::path& certificate_file, const fs::path& key_f
     throw InputError(key_file.string(), 0, "",
                      "the CA key is missing (kept offline?): put it back to add participants");
   }
+  check_permissions(key_file.parent_path().string(), FileKind::kFolder);
+  check_permissions(key_file.string(), FileKind::kPrivateKey);
   Authority authority{read_certificate(certificate_file.string()), read_private_key(key_file.string())};
   if (!key_matches(authority.certificate, authority.key)) {
     throw InputError(key_file.string(), 0, "", "is not the key of " + certificate_file.string());
@@ -184,8 +190,9 @@ void check_participant_name(const std::string& name, const std::string& what) {
 std::vector<std::string> init_keystore(const std::string& dir, const std::vector<ParticipantSpec>& clients,
                                        const KeystoreOptions& options) {
   check_prefix(options.topic_prefix);
-  if (options.ca_days < 1) throw InputError("", 0, "ca_days", "must be at least 1");
-  const Validity validity = validity_for_days(options.days);
+  const TimePoint now = current_time();
+  const Validity validity = validity_for_days(options.days, now);
+  const Validity ca_validity = validity_for_days(options.ca_days, now, "ca_days");
   if (!fs::is_regular_file(options.base_profile)) {
     throw InputError(options.base_profile, 0, "--base-profile", "profile file not found");
   }
@@ -208,8 +215,8 @@ std::vector<std::string> init_keystore(const std::string& dir, const std::vector
     make_directory(under(layout.public_dir(), layout, build_root), 0755);
     // Two CAs, never one: with a shared CA a participant could sign its own permissions with
     // its identity key, and Fast DDS 2.9.1 does not check which CA signed them (CVE-2025-24807).
-    const Authority identity_ca = make_authority("helix identity CA", options.ca_days);
-    const Authority permissions_ca = make_authority("helix permissions CA", options.ca_days);
+    const Authority identity_ca = make_authority("helix identity CA", ca_validity);
+    const Authority permissions_ca = make_authority("helix permissions CA", ca_validity);
     write(under(layout.identity_ca_key(), layout, build_root), to_pem(identity_ca.key), FileAccess::kOwnerOnly);
     write(under(layout.permissions_ca_key(), layout, build_root), to_pem(permissions_ca.key), FileAccess::kOwnerOnly);
     write(under(layout.identity_ca(), layout, build_root), to_pem(identity_ca.certificate));

@@ -9,15 +9,23 @@
 #include <openssl/x509.h>
 #include <openssl/x509v3.h>
 
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <ctime>
+#include <limits>
 #include <stdexcept>
 
 #include "helix/input_error.hpp"
 
 namespace helix::security {
 
+TimePoint current_time() {
+  return std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
+}
+
 std::string utc_text(TimePoint t, const char* format) {
-  const time_t seconds = std::chrono::system_clock::to_time_t(t);
+  const time_t seconds = static_cast<time_t>(t.time_since_epoch().count());
   std::tm tm{};
   gmtime_r(&seconds, &tm);
   char text[64];
@@ -89,7 +97,16 @@ Store store_of(const Certificate& trusted) {
   return store;
 }
 
-time_t to_time_t(TimePoint t) { return std::chrono::system_clock::to_time_t(t); }
+// Not system_clock::to_time_t, which goes through nanoseconds and wraps past 2262.
+time_t to_time_t(TimePoint t) { return static_cast<time_t>(t.time_since_epoch().count()); }
+
+TimePoint from_time_t(time_t t) { return TimePoint(std::chrono::seconds(t)); }
+
+[[noreturn]] void refuse_days(const std::string& field, const std::string& given, int most) {
+  throw InputError("", 0, field,
+                   "must be 1.." + std::to_string(most) + " (certificates cannot be valid past " +
+                       utc_text(kLastValidTime, "%Y-%m-%d") + "), got " + given);
+}
 
 struct NameFree {
   void operator()(X509_NAME* name) const { X509_NAME_free(name); }
@@ -170,9 +187,27 @@ PrivateKey::PrivateKey(evp_pkey_st* key) : key_(key) {}
 void Certificate::Free::operator()(x509_st* certificate) const { X509_free(certificate); }
 Certificate::Certificate(x509_st* certificate) : certificate_(certificate) {}
 
-Validity validity_for_days(int days, TimePoint now) {
-  if (days < 1) throw InputError("", 0, "--days", "must be at least 1, got " + std::to_string(days));
-  return {now - std::chrono::minutes(1), now + std::chrono::hours(24) * days};
+int max_validity_days(TimePoint now) {
+  constexpr std::int64_t kDay = 24 * 60 * 60;
+  const std::int64_t days = (kLastValidTime - now).count() / kDay;
+  return static_cast<int>(std::clamp<std::int64_t>(days, 0, std::numeric_limits<int>::max()));
+}
+
+Validity validity_for_days(int days, TimePoint now, const std::string& field) {
+  const int most = max_validity_days(now);
+  if (days < 1 || days > most) refuse_days(field, std::to_string(days), most);
+  // In 64-bit seconds: hours(24) * days overflows where hours are 32 bits (the standard allows
+  // it), and nanoseconds of system_clock overflow past 2262.
+  return {now - std::chrono::minutes(1), now + std::chrono::seconds(std::int64_t{days} * 24 * 60 * 60)};
+}
+
+int parse_validity_days(const std::string& text, const std::string& field, TimePoint now) {
+  const int most = max_validity_days(now);
+  const char* end = text.data() + text.size();
+  long long days = 0;
+  const auto [stop, error] = std::from_chars(text.data(), end, days);
+  if (error != std::errc() || stop != end || days < 1 || days > most) refuse_days(field, text, most);
+  return static_cast<int>(days);
 }
 
 PrivateKey generate_key() {
@@ -208,6 +243,14 @@ PrivateKey read_private_key(const std::string& file) {
   Bio in = read_file_bio(file);
   PrivateKey key(PEM_read_bio_PrivateKey(in.get(), nullptr, nullptr, nullptr));
   if (!key) throw InputError(file, 0, "", "not a PEM private key (" + openssl_reason() + ")");
+  // A key whose private half was damaged still loads with its stored public half, and so still
+  // matches its certificate (X509_check_private_key compares public halves): only the pairwise
+  // check sees it, where otherwise every handshake would fail without a word.
+  EVP_PKEY_CTX* context = EVP_PKEY_CTX_new_from_pkey(nullptr, key.get(), nullptr);
+  if (context == nullptr) fail("cannot set up the private key check");
+  const bool valid = EVP_PKEY_check(context) == 1;
+  EVP_PKEY_CTX_free(context);
+  if (!valid) throw InputError(file, 0, "", "not a valid private key (" + openssl_reason() + ")");
   return key;
 }
 
@@ -241,7 +284,7 @@ std::string subject_entry(const Certificate& certificate, const char* short_name
 TimePoint not_after(const Certificate& certificate) {
   std::tm tm{};
   if (ASN1_TIME_to_tm(X509_get0_notAfter(certificate.get()), &tm) != 1) fail("cannot read notAfter");
-  return std::chrono::system_clock::from_time_t(timegm(&tm));
+  return from_time_t(timegm(&tm));
 }
 
 bool same_certificate(const Certificate& a, const Certificate& b) { return X509_cmp(a.get(), b.get()) == 0; }

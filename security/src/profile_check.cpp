@@ -1,12 +1,16 @@
 #include "helix/security/profile_check.hpp"
 
+#include <sys/stat.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "helix/input_error.hpp"
@@ -58,7 +62,7 @@ bool parse_time(const char* text, TimePoint& t) {
   }
   tm.tm_year -= 1900;
   tm.tm_mon -= 1;
-  t = std::chrono::system_clock::from_time_t(timegm(&tm));
+  t = TimePoint(std::chrono::seconds(timegm(&tm)));
   return true;
 }
 
@@ -165,7 +169,57 @@ void check_grant(const Checker& check, const std::string& permissions, const std
   check.fail(property::kPermissions, "no grant for this participant's subject " + subject);
 }
 
+// The deepest folder holding both a and b (absolute and normal).
+fs::path shared_folder(const fs::path& a, const fs::path& b) {
+  fs::path shared;
+  for (auto i = a.begin(), j = b.begin(); i != a.end() && j != b.end() && *i == *j; ++i, ++j) shared /= *i;
+  return shared;
+}
+
+// Up to the folder the files share and no further: above a keystore is the owner's business
+// (and /tmp, writable by all, is often there).
+void check_file_permissions(const Checker& check, const std::string& profile_file) {
+  std::vector<std::pair<fs::path, FileKind>> files = {
+      {fs::absolute(profile_file).lexically_normal(), FileKind::kFile}};
+  for (const char* property : {property::kIdentityCa, property::kIdentityCertificate,
+                               property::kPermissionsCa, property::kGovernance, property::kPermissions}) {
+    files.emplace_back(fs::path(check.path(property)).lexically_normal(), FileKind::kFile);
+  }
+  files.emplace_back(fs::path(check.path(property::kPrivateKey)).lexically_normal(), FileKind::kPrivateKey);
+  fs::path top = files.front().first.parent_path();
+  for (const auto& file : files) top = shared_folder(top, file.first.parent_path());
+  std::set<fs::path> checked;
+  for (const auto& [file, kind] : files) {
+    check_permissions(file.string(), kind);
+    for (fs::path folder = file.parent_path(); checked.insert(folder).second; folder = folder.parent_path()) {
+      check_permissions(folder.string(), FileKind::kFolder);
+      if (folder == top || folder == folder.parent_path()) break;
+    }
+  }
+}
+
 }  // namespace
+
+void check_permissions(const std::string& path, FileKind kind) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw InputError(path, 0, "", std::string("cannot read its permissions: ") + std::strerror(errno));
+  }
+  const unsigned mode = st.st_mode & 07777;
+  char octal[16];
+  std::snprintf(octal, sizeof octal, "%04o", mode);
+  const std::string shown = std::string(" (mode ") + octal + ")";
+  if (kind == FileKind::kPrivateKey) {
+    if ((mode & 077) == 0) return;
+    throw InputError(path, 0, "",
+                     std::string("private key is ") + ((mode & 044) != 0 ? "readable by" : "open to") +
+                         " group or others" + shown + "; chmod 600 it");
+  }
+  if ((mode & 022) == 0) return;
+  throw InputError(path, 0, "",
+                   std::string(kind == FileKind::kFolder ? "folder is" : "is") +
+                       " writable by group or others" + shown + "; chmod go-w it");
+}
 
 bool uses_security(const Properties& properties) {
   return std::any_of(properties.begin(), properties.end(),
@@ -235,6 +289,7 @@ ParticipantIdentity check_security_properties(const Properties& properties, cons
   check.signed_by(property::kGovernance, permissions_ca);
   const std::string subject = subject_text(certificate);
   check_grant(check, check.signed_by(property::kPermissions, permissions_ca), subject, now);
+  check_file_permissions(check, profile_file);
   return {subject_entry(certificate, "OU"), subject_entry(certificate, "CN"), subject, not_after(certificate)};
 }
 

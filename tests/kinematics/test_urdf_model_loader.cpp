@@ -10,6 +10,7 @@
 
 #include "helix/kinematics/forward_kinematics.hpp"
 #include "helix/kinematics/jacobian.hpp"
+#include "helix/model/model_source.hpp"
 #include "helix/model/robot_model_loader.hpp"
 #include "helix/model/robot_model_writer.hpp"
 #include "helix/model/urdf_model_loader.hpp"
@@ -286,7 +287,29 @@ class BadUrdf : public ::testing::Test {
 
 TEST_F(BadUrdf, GoodArmLoads) {
   file_.write(arm_urdf(kGoodJoints));
-  EXPECT_EQ(config::load_urdf_model(file_.path(), "a", "c").joints.size(), 2u);
+  const RobotDescription robot = config::load_urdf_model(file_.path(), "a", "c");
+  EXPECT_EQ(robot.joints.size(), 2u);
+  // ROS 2 hears the URDF's own names (a helixd.yaml with a URDF model and ros2 on once failed
+  // with "'ros.joint_names': needs 1..8 names, got 0").
+  EXPECT_EQ(robot.ros_joint_names, (std::vector<std::string>{"j1", "j2"}));
+  EXPECT_EQ(robot.ros_base_link, "a");
+}
+
+TEST_F(BadUrdf, ADocumentTypeDeclarationIsNamedWithItsLine) {
+  const std::string text = "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [\n  <!ENTITY len \"0.1\">\n]>\n" +
+                           arm_urdf(kGoodJoints).substr(22);
+  expect(error(text), 2, "", "a document type declaration");
+}
+
+// A file named .urdf is a URDF whatever it holds: YAML in it is "not XML", not a YAML model.
+TEST_F(BadUrdf, ANonXmlUrdfFileIsToldItIsNotXml) {
+  file_.write("name: panda\njoints: []\n");
+  try {
+    config::load_model({file_.path(), "a", "c"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not XML"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(BadUrdf, NotXml) {
@@ -357,6 +380,23 @@ TEST_F(BadUrdf, ZeroAxis) {
       arm_urdf(joint("j1", "a", "b") +
                joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 0\"/>"));
   expect(error(text), line_of(text, "<axis xyz=\"0 0 0\"/>"), "joint[j2]/axis", "zero axis");
+}
+
+// Finite numbers that overflow on the way: liburdfdom's normalisation turned 1e200 0 0 into a
+// zero axis (a joint that moves nothing), and a 1e308 offset overflows the home pose.
+TEST_F(BadUrdf, AxisThatCannotBeNormalisedAndOffsetBeyondAnyCell) {
+  const std::string huge_axis =
+      arm_urdf(joint("j1", "a", "b") +
+               joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"1e200 0 0\"/>"));
+  expect(error(huge_axis), line_of(huge_axis, "<axis xyz=\"1e200 0 0\"/>"), "joint[j2]/axis", "too long to normalise");
+  const std::string tiny_axis =
+      arm_urdf(joint("j1", "a", "b") +
+               joint("j2", "b", "c", "revolute", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"1e-200 0 0\"/>"));
+  expect(error(tiny_axis), line_of(tiny_axis, "<axis xyz=\"1e-200 0 0\"/>"), "joint[j2]/axis", "too short to normalise");
+  const std::string far =
+      arm_urdf(joint("j1", "a", "b", "revolute", "<origin xyz=\"1e308 0 0.1\"/>") + joint("j2", "b", "c"));
+  expect(error(far), line_of(far, "<origin xyz=\"1e308 0 0.1\"/>"), "joint[j1]/origin",
+         "xyz: an offset of 1e+308 m; a joint sits within 1000 m");
 }
 
 TEST_F(BadUrdf, NanInOrigin) {

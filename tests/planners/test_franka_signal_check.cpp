@@ -97,6 +97,33 @@ TEST(FrankaSignalCheck, ResetTakesTheMotionsVelocityAndAcceleration) {
   EXPECT_EQ(c.counts().total(), 0) << "jerk peak " << c.peaks().jerk;
 }
 
+// A value at its limit is inside it however small the limit: at --speed 0.01 the jerk limit is
+// 0.005 rad/s^3 (the speed cubed), and the third backward difference of positions near 2.9 rad
+// rounds by more than 1e-9 of it. The rounding is allowed (DifferenceRounding), nothing more:
+// twice the limit is still counted.
+TEST(FrankaSignalCheck, ATinyLimitReachedExactlyPassesTwiceItDoesNot) {
+  for (const double times : {1.0, 2.0}) {
+    const double j_max = 0.005;
+    FrankaSignalCheck<1> c(Vec1::Constant(1.0), Vec1::Constant(1.0), Vec1::Constant(j_max), kDt);
+    const double q0 = 2.9;
+    c.reset(Vec1::Constant(q0));
+    c.begin_motion();
+    // Constant jerk from rest: q(t) = q0 + j t^3 / 6, for 0.2 s.
+    for (int k = 1; k <= 200; ++k) {
+      const double t = k * kDt;
+      c.push(Vec1::Constant(q0 + times * j_max * t * t * t / 6.0));
+    }
+    if (times == 1.0) {
+      EXPECT_EQ(c.counts().jerk, 0) << "peak " << c.peaks().jerk;
+    } else {
+      EXPECT_GT(c.counts().jerk, 100) << "peak " << c.peaks().jerk;
+    }
+  }
+  const DifferenceRounding rounding(kDt);
+  EXPECT_DOUBLE_EQ(rounding.of(3, 2.9), 8.0 * std::numeric_limits<double>::epsilon() * 8.0 * 2.9 / 1e-9);
+  EXPECT_DOUBLE_EQ(rounding.of(0, 0.1), 8.0 * std::numeric_limits<double>::epsilon());  // |q| taken as at least 1
+}
+
 TEST(FrankaSignalCheck, ANonFiniteCommandIsAViolation) {
   FrankaSignalCheck<1> c = one_joint();
   c.reset(Vec1::Zero());

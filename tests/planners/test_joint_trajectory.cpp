@@ -14,6 +14,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "helix/model/robot_model_loader.hpp"
@@ -219,11 +220,15 @@ TEST(JointTrajectory, PositionsOnlySegmentsStretchTheGeneratorsMotion) {
 double first_failure(const Trajectory& tr, const OtgState<7>& start, const Profile& p, double dt) {
   FrankaSignalCheck<7> franka(p.limits.v_max, p.limits.a_max, p.limits.j_max, dt);
   franka.reset(start.q, start.dq, start.ddq);
+  const DifferenceRounding rounding(dt);  // a waypoint on the range's end is inside it
   const long ticks = std::lround(std::ceil(tr.duration() / dt - 1e-9));
   for (long m = 1; m <= ticks; ++m) {
     const Vec7 q = tr.at(m * dt).q;
     franka.push(q);
-    const bool outside = (q.array() < p.q_min.array()).any() || (q.array() > p.q_max.array()).any();
+    bool outside = false;
+    for (int i = 0; i < 7; ++i) {
+      outside = outside || q(i) < p.q_min(i) - rounding.of(0, q(i)) || q(i) > p.q_max(i) + rounding.of(0, q(i));
+    }
     if (outside || franka.counts().total() > 0) return m * dt;
   }
   franka.end_motion();
@@ -314,6 +319,45 @@ TEST(JointTrajectory, CheckNamesTheSegmentAndJoint) {
   EXPECT_EQ(r.segment, 1);
   EXPECT_EQ(r.joint, 5);
   EXPECT_NE(r.status, TrajectoryStatus::kOk);
+}
+
+// A value at its limit is inside it. At --speed 0.01 the jerk limit is 0.005 rad/s^3, and the
+// backward differences' rounding alone once exceeded 1e-9 of it (config/wave.csv, and any
+// one-row file, refused at every speed from 0.001 to 0.02); a waypoint on the range's end was
+// refused by the sampled path at -1.9e-14 against 0.
+TEST(JointTrajectory, LimitsReachedExactlyAreInsideAtEverySpeed) {
+  const ArmModel<7> model =
+      make_arm_model<7>(config::load_robot_model(std::string(HELIX_SOURCE_DIR) + "/config/panda.yaml"));
+  const OtgLimits<7> full = generator_limits(model, "panda.yaml");
+  OtgState<7> start;
+  start.q << 0, 0, 0, -1.5707963267948966, 0, 1.5707963267948966, 0.7853981633974483;
+  const std::vector<Vec7> wave = {
+      (Vec7() << 0.2, -0.2, 0.1, -1.8, 0, 1.6, 0.3).finished(),
+      (Vec7() << -0.2, 0.1, -0.1, -1.4, 0, 1.8, 0.6).finished(),
+      start.q,
+  };
+  auto tr = make_trajectory();
+  for (const double speed : {0.001, 0.005, 0.01, 0.02, 1.0}) {
+    const OtgLimits<7> limits{full.v_max * speed, full.a_max * (speed * speed), full.j_max * (speed * speed * speed)};
+    for (const size_t rows : {size_t{1}, wave.size()}) {
+      tr->clear();
+      for (size_t k = 0; k < rows; ++k) ASSERT_EQ(tr->push_back(point(wave[k], std::nullopt)), TrajectoryStatus::kOk);
+      const std::string what = "speed " + std::to_string(speed) + ", " + std::to_string(rows) + " rows";
+      ASSERT_TRUE(tr->plan(start, limits, model.q_min_rad, model.q_max_rad).ok()) << what;
+      const TrajectoryResult r = tr->check(limits, model.q_min_rad, model.q_max_rad, 0.001);
+      EXPECT_TRUE(r.ok()) << what << ": " << to_string(r.status) << " segment " << r.segment << " joint " << r.joint
+                          << " (" << r.value << " against " << r.limit << ")";
+    }
+  }
+  // A waypoint on the end of joint 6's range, as validation allows it.
+  Vec7 at_end = start.q;
+  at_end(5) = model.q_min_rad(5);
+  tr->clear();
+  ASSERT_EQ(tr->push_back(point(at_end, std::nullopt)), TrajectoryStatus::kOk);
+  ASSERT_EQ(tr->push_back(point(start.q, std::nullopt)), TrajectoryStatus::kOk);
+  ASSERT_TRUE(tr->plan(start, full, model.q_min_rad, model.q_max_rad).ok());
+  const TrajectoryResult r = tr->check(full, model.q_min_rad, model.q_max_rad, 0.001);
+  EXPECT_TRUE(r.ok()) << to_string(r.status) << " joint " << r.joint << " (" << r.value << " against " << r.limit << ")";
 }
 
 TEST(JointTrajectory, UntimedPassesEveryWaypointWithoutFrankaViolations) {

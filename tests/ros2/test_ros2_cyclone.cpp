@@ -298,10 +298,29 @@ TEST_F(CycloneSubscriber, PublishesAJointTrajectoryAndTheArmArrives) {
   EXPECT_TRUE(wait_for_text(helixd.process(), "trajectory refused: trajectory refused before moving",
                             std::chrono::seconds(10)))
       << helixd.process().log();
-  const testing::CommandResult status =
+  testing::CommandResult status =
       run_command(kBin + "/helixctl --domain 206 --prefix t206 --timeout 20 status");
-  EXPECT_NE(status.output.find("ros2 trajectories refused 2\n"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("ros2 trajectories refused 2 replaced or stopped 0\n"), std::string::npos)
+      << status.output;
   EXPECT_NE(status.output.find("signal violations 0\n"), std::string::npos) << status.output;
+
+  // A trajectory stopped on the way was not refused: it is counted apart.
+  sent = publish_trajectory(206, names, point(4.0, 0.0));
+  ASSERT_EQ(sent.exit_code, 0) << sent.output;
+  bool moving = false;
+  for (int attempt = 0; attempt < 40 && !moving; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    moving = run_command(kBin + "/helixctl --domain 206 --prefix t206 --timeout 20 status").output.find("state moving") !=
+             std::string::npos;
+  }
+  ASSERT_TRUE(moving) << helixd.process().log();
+  const testing::CommandResult stop = run_command(kBin + "/helixctl --domain 206 --prefix t206 --timeout 20 stop");
+  EXPECT_EQ(stop.exit_code, 0) << stop.output;
+  status = run_command(kBin + "/helixctl --domain 206 --prefix t206 --timeout 20 status");
+  EXPECT_NE(status.output.find("ros2 trajectories refused 2 replaced or stopped 1\n"), std::string::npos)
+      << status.output << helixd.process().log();
+  EXPECT_EQ(helixd.process().log().find("trajectory refused: stopped by request"), std::string::npos)
+      << helixd.process().log();
 }
 
 TEST_F(CycloneSubscriber, FindsHelixdOnRosDomainId) {

@@ -52,6 +52,7 @@ TEST(DaemonConfig, ShippedFileLoads) {
   ASSERT_EQ(c.sim_initial_q_rad.size(), 7u);
   EXPECT_NEAR(c.sim_initial_q_rad[3], -std::numbers::pi / 2, 1e-15);
   EXPECT_EQ(c.max_consecutive_overruns, 10);
+  EXPECT_EQ(c.max_loop_gap_s, 0.1);
   EXPECT_EQ(c.dds.topic_prefix, "helix");
   EXPECT_TRUE(std::filesystem::path(c.robot_model_file).is_absolute());
 }
@@ -102,6 +103,7 @@ TEST(DaemonConfig, BadValuesNameLineAndKey) {
       {"tool.yaml", "tool", "tool: gripper", "tool", "no tool named 'gripper'"},
       {"overruns.yaml", "max_consecutive_overruns", "max_consecutive_overruns: 0", "watchdog.max_consecutive_overruns",
        "positive integer"},
+      {"gap.yaml", "max_loop_gap_s", "max_loop_gap_s: 0", "watchdog.max_loop_gap_s", "must be positive"},
       {"nested.yaml", "settle_timeout_s", "settle_timeout_s: 2\n  settle_time_s: 1", "motion.settle_time_s", "unknown key"},
       {"domain.yaml", "domain_id", "domain_id: 300", "dds.domain_id", "0..232"},
       {"status.yaml", "status_rate_hz", "status_rate_hz: 5000", "status_rate_hz", "cannot exceed rate_hz"},

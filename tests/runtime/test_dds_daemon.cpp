@@ -276,6 +276,23 @@ TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
   EXPECT_EQ(reply.kind, ReplyKind::kRejected);
   EXPECT_NE(reason_text(reply.reason).find("unknown IK method 42"), std::string::npos);
 
+  // Ids from kFirstDaemonRequestId on are helixd's own (its ROS 2 trajectories'): a client's
+  // request with one is rejected, so its replies are never counted as a ROS 2 trajectory's.
+  MotionRequest reserved;
+  reserved.id = dds::kFirstDaemonRequestId + 5;
+  reserved.kind = runtime::RequestKind::kHold;
+  ASSERT_EQ(client.send(reserved), SendStatus::kWritten);
+  answered = false;
+  const auto reserved_deadline = std::chrono::steady_clock::now() + Seconds(20);
+  while (!answered && std::chrono::steady_clock::now() < reserved_deadline) {
+    answered = client.next_reply(reply, Seconds(0.1)) && reply.request_id == reserved.id;
+  }
+  ASSERT_TRUE(answered);
+  EXPECT_EQ(reply.kind, ReplyKind::kRejected);
+  EXPECT_NE(reason_text(reply.reason).find("are helixd's own"), std::string::npos) << reason_text(reply.reason);
+  r = run_command(daemon.ctl("status"));
+  EXPECT_NE(r.output.find("ros2 trajectories refused 0 replaced or stopped 0\n"), std::string::npos) << r.output;
+
   r = run_command(kBin + "/helixctl --domain 169 --prefix nobody --timeout 1 status");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("no helixd answered on domain 169 prefix nobody within 1 s"),
@@ -649,6 +666,72 @@ TEST(HelixdOverDds, ADriverRestartedAtAnotherPoseIsNeverPulledBackToTheOldComman
   EXPECT_EQ(driver->stop(), 0);
 }
 
+// A daemon stopped mid-move (SIGSTOP for a second, then SIGCONT) left the arm uncommanded for
+// a second but counted one overrun and moved on: it must fault, brake, and wait for recover.
+TEST(HelixdOverDds, ALoopStoppedForASecondFaultsAndRecovers) {
+  Daemon daemon(146, "t146");
+  CommandResult r = run_command(daemon.ctl("status"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  ChildProcess move({kBin + "/helixctl", "--domain", "146", "--prefix", "t146", "--timeout", "30", "move-joints",
+                     "--speed", "0.1", "--deg", "60", "0", "0", "-90", "0", "90", "0"},
+                    ::testing::TempDir() + "helixctl_146_move.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // discovered, accepted, moving
+  daemon.process().signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  daemon.process().signal(SIGCONT);
+  const std::optional<int> move_exit = move.wait_exit(std::chrono::seconds(30));
+  ASSERT_TRUE(move_exit.has_value());
+  EXPECT_EQ(*move_exit, 1) << move.log();
+  r = run_command(daemon.ctl("status"));
+  EXPECT_NE(r.output.find("state fault"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the arm went uncommanded"), std::string::npos) << r.output << daemon.log();
+  r = run_command(daemon.ctl("move-joints --deg 0 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // refused in fault
+  r = run_command(daemon.ctl("recover"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(daemon.ctl("move-joints --deg 0 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
+// Ctrl-C during a move stops the arm (a stop request, then the wait for rest), as every robot
+// CLI does; --no-stop-on-interrupt leaves the move running.
+TEST(HelixdOverDds, CtrlCDuringAMoveStopsTheArm) {
+  Daemon daemon(147, "t147");
+  CommandResult r = run_command(daemon.ctl("status"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << daemon.log();
+  const std::vector<std::string> slow_move = {kBin + "/helixctl", "--domain", "147", "--prefix", "t147", "--timeout", "30",
+                                              "move-joints", "--speed", "0.1", "--deg", "60", "0", "0", "-90", "0", "90", "0"};
+  {
+    ChildProcess move(slow_move, ::testing::TempDir() + "helixctl_147_move.log");
+    ASSERT_TRUE(move.wait_for_log("accepted", std::chrono::seconds(20))) << move.log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    move.signal(SIGINT);
+    const std::optional<int> exit = move.wait_exit(std::chrono::seconds(20));
+    ASSERT_TRUE(exit.has_value()) << move.log();
+    EXPECT_EQ(*exit, 1) << move.log();
+    EXPECT_NE(move.log().find("helixctl: interrupted: stopping the arm"), std::string::npos) << move.log();
+    EXPECT_NE(move.log().find("helixctl: stopped: the arm is at rest (state holding)"), std::string::npos) << move.log();
+  }
+  r = run_command(daemon.ctl("status"));
+  EXPECT_NE(r.output.find("state holding"), std::string::npos) << r.output;
+  r = run_command(daemon.ctl("state"));
+  EXPECT_EQ(r.output.find("q 1.04"), std::string::npos) << "reached 60 deg: never stopped\n" << r.output;
+
+  std::vector<std::string> keep_going = slow_move;
+  keep_going.insert(keep_going.begin() + 7, "--no-stop-on-interrupt");
+  ChildProcess move(keep_going, ::testing::TempDir() + "helixctl_147_keep.log");
+  ASSERT_TRUE(move.wait_for_log("accepted", std::chrono::seconds(20))) << move.log();
+  move.signal(SIGINT);
+  const std::optional<int> exit = move.wait_exit(std::chrono::seconds(20));
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(*exit, 1);
+  EXPECT_NE(move.log().find("interrupted (the request keeps running in helixd)"), std::string::npos) << move.log();
+  r = run_command(daemon.ctl("status"));
+  EXPECT_NE(r.output.find("state moving"), std::string::npos) << r.output;
+  EXPECT_EQ(daemon.stop(), 0) << daemon.log();
+}
+
 // One daemon per domain and prefix: a second helixd refuses to start; one that appears later
 // (here a daemon-side bridge in the test) faults the running daemon, and helixctl refuses to
 // send a motion to two daemons.
@@ -704,6 +787,11 @@ TEST(HelixctlArguments, BadInputIsExitTwoWithoutADaemon) {
       {"--timeout 0 status", "--timeout"},
       {"--timeout -1 status", "--timeout"},
       {"no-such-command", ""},
+      // No default orientation (identity turned the tool half a turn from the start pose).
+      {"move-linear --xyz 0.5 0 0.5", "'--rpy': needed with --xyz"},
+      {"move-pose --xyz 0.5 0 0.5", "'--rpy': needed with --xyz"},
+      // A long bad token is quoted in part, not echoed whole.
+      {"move-joints 0 0 0 0 0 0 " + std::string(5000, 'x'), "...' (5000 characters) is not a number"},
   };
   for (const auto& [arguments, message] : cases) {
     const auto start = std::chrono::steady_clock::now();

@@ -115,6 +115,29 @@ TEST(RotatingLogFile, RotatesBySizeKeepingOnePreviousFile) {
   EXPECT_FALSE(fs::exists(path + ".2"));
 }
 
+// helixd --log names the file to write, never a file a link points at: truncating through a
+// link would destroy whatever it names (another log, a user's data), and a dangling link would
+// create its target wherever it points.
+TEST(RotatingLogFile, RefusesASymbolicLinkAndLeavesItsTargetAlone) {
+  const std::string target = temp_path("rotating-target.csv");
+  const std::string link = temp_path("rotating-link.csv");
+  std::ofstream(target) << "kept\n";
+  fs::create_symlink(target, link);
+  try {
+    RotatingLogFile file(link, "tick\n", 0);
+    ADD_FAILURE() << "opened a symbolic link";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(link + ": is a symbolic link; not replaced"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_file(target), "kept\n");
+
+  const std::string missing = temp_path("rotating-missing.csv");
+  const std::string dangling = temp_path("rotating-dangling.csv");
+  fs::create_symlink(missing, dangling);
+  EXPECT_THROW(RotatingLogFile(dangling, "tick\n", 0), InputError);
+  EXPECT_FALSE(fs::exists(missing)) << "a dangling link created its target";
+}
+
 // A real full disk: a 64 KiB tmpfs, only where the test may mount one (root); elsewhere the
 // file size limit tests below cover the same failed writes.
 class FullTmpfs : public ::testing::Test {
@@ -285,6 +308,19 @@ TEST(HelixdLog, SteadyClockWriteFailureIsCountedPrintedAndExitsNonZero) {
   ASSERT_NE(at, std::string::npos);
   const size_t printed = std::stoul(text.substr(at + 23));
   EXPECT_EQ(lines_in(rows), printed + 1) << text;
+}
+
+TEST(HelixdLog, SteadyClockLogOverASymbolicLinkIsRefused) {
+  const std::string target = temp_path("steady-target.csv");
+  const std::string link = temp_path("steady-link.csv");
+  std::ofstream(target) << "kept\n";
+  fs::create_symlink(target, link);
+  const std::string out = temp_path("steady-link.out");
+  const int status =
+      run_shell("timeout 60 " + kBin + "/helixd --config " + steady_config(174) + " --log " + link + " > " + out + " 2>&1");
+  EXPECT_EQ(status, 2) << read_file(out);
+  EXPECT_NE(read_file(out).find(link + ": is a symbolic link; not replaced"), std::string::npos) << read_file(out);
+  EXPECT_EQ(read_file(target), "kept\n");
 }
 
 TEST(HelixdLog, SteadyClockLogRotatesAndEndsInAWholeRowAfterSigkill) {

@@ -24,6 +24,7 @@
 #include "dds/dds_participant.hpp"
 #include "dds/qos.hpp"
 #include "dds/ros2_joint_states.hpp"
+#include "dds/ros2_joint_trajectory.hpp"
 #include "dds_test_support.hpp"
 #include "helix/input_error.hpp"
 #include "control_msgs/msg/JointTrajectoryControllerStatePubSubTypes.h"
@@ -417,6 +418,20 @@ TEST_F(RosDomainId, BadValuesAreInputErrorsNamingIt) {
           << e.what();
     }
   }
+}
+
+// Anyone on the host can publish a JointTrajectory (without DDS Security): a 1 MB joint name
+// must give a short refusal, not a megabyte on helixd's stderr per sample.
+TEST(Ros2JointTrajectory, ARefusalQuotesAtMostEightyCharactersOfAName) {
+  trajectory_msgs::msg::JointTrajectory message;
+  message.joint_names({std::string(1'000'000, 'n')});
+  message.points().resize(1);
+  message.points()[0].positions({0.0});
+  message.points()[0].time_from_start().sec(1);
+  runtime::TrajectoryPayload payload;
+  std::string why;
+  ASSERT_FALSE(to_payload(message, {"panda_joint1"}, 0, payload, why));
+  EXPECT_EQ(why, "unknown joint '" + std::string(80, 'n') + "...' (1000000 characters)");
 }
 
 }  // namespace

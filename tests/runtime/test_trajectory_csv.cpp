@@ -108,12 +108,29 @@ TEST(TrajectoryCsv, BadInputNamesLineAndColumn) {
       {"t,q1,q2\n0.1,0,0\n", 7, 1, "q2"},                        // not the arm's joint count
       {"# only a comment\n\n", 0, 2, "t"},                       // no header
       {"t,q1\n# nothing\n", 0, 2, "row"},                        // no waypoint
+      {"t,q1,q2\n0.1,0,0\n0.2,0.1,0.1", 0, 3, "row"},             // still being written
+      {"\xEF\xBB\xBFt,q1\n0.1,0\n", 0, 1, ""},                      // a byte order mark
   };
   for (const Case& c : cases) {
     const Failure f = failure(c.text, c.expected_joints);
     EXPECT_EQ(f.line, c.line) << c.text << f.message;
     EXPECT_EQ(f.field, c.field) << c.text << f.message;
   }
+}
+
+TEST(TrajectoryCsv, MessagesSayWhatIsThere) {
+  // A file cut mid-row (its writer not done): 0.15 must not run as 0.1.
+  EXPECT_NE(failure("t,q1\n0.1,0.15\n0.2,0.1").message.find("the last line has no newline"), std::string::npos);
+  // The mark is invisible: the message must name it, not print 'q1' against 'q1'.
+  EXPECT_NE(failure("\xEF\xBB\xBFq1\n0.1\n").message.find("UTF-8 byte order mark"), std::string::npos);
+  // A 3 MB cell is quoted in part.
+  const Failure long_cell = failure("q1\n" + std::string(3'000'000, '7') + "x\n");
+  EXPECT_NE(long_cell.message.find("(3000001 characters)"), std::string::npos);
+  EXPECT_LT(long_cell.message.size(), 300u);
+  // Numbers below the smallest normal double are numbers (rounded as every other reader does).
+  const TrajectoryCsv tiny = read("q1,q2\n1e-310,4.9e-324\n");
+  EXPECT_EQ(tiny.rows[0].q[0], 1e-310);
+  EXPECT_EQ(tiny.rows[0].q[1], 4.9e-324);
 }
 
 // From the file to a planned, checked trajectory on the Panda: a refusal's segment names the

@@ -80,6 +80,12 @@ TEST(UrdfDaemonConfig, RobotModelFromUrdfWithAccelerationAndJerkLimits) {
   const config::DaemonConfig c = config::load_daemon_config(file);
   ASSERT_EQ(c.joint_count(), 6);
   EXPECT_EQ(c.robot.joints[0].name, "shoulder_pan_joint");
+  // The shipped ros2: block is on: ROS 2 hears the URDF's names (no ros: block needed).
+  EXPECT_TRUE(c.ros2.enabled);
+  ASSERT_EQ(c.robot.ros_joint_names.size(), 6u);
+  EXPECT_EQ(c.robot.ros_joint_names[0], "shoulder_pan_joint");
+  EXPECT_EQ(c.robot.ros_joint_names[5], "wrist_3_joint");
+  EXPECT_EQ(c.robot.ros_base_link, "base_link");
   EXPECT_TRUE(c.robot.has_acceleration_limits);
   EXPECT_NEAR(c.robot.joints[5].a_max_rad_s2, 300.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_TRUE(c.robot.has_jerk_limits);

@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "child_process.hpp"
 #include "helix/input_error.hpp"
@@ -68,7 +70,7 @@ void replace_in_file(const std::string& file, const std::string& from, const std
 }
 
 // The check's failure message for a profile, or "" when it passes.
-std::string check_problem(const std::string& profile, TimePoint now = std::chrono::system_clock::now()) {
+std::string check_problem(const std::string& profile, TimePoint now = current_time()) {
   try {
     check_security_properties(read_profile_properties(profile, kSecureProfileName), profile, now);
     return "";
@@ -381,12 +383,12 @@ TEST_F(Keystore, TheCheckRefusesEveryBrokenFileWithItsReason) {
   EXPECT_NE(problem.find("must be a file:// URI"), std::string::npos) << problem;
 
   // Expiry: the same profile a year and a day from now.
-  problem = check_problem(op, std::chrono::system_clock::now() + std::chrono::hours(24 * 366));
+  problem = check_problem(op, current_time() + std::chrono::hours(24 * 366));
   EXPECT_NE(problem.find("certificate has expired"), std::string::npos) << problem;
 }
 
 TEST_F(Keystore, AnExpiredParticipantIsRefused) {
-  const auto now = std::chrono::system_clock::now();
+  const TimePoint now = current_time();
   const std::string profile =
       add_participant(dir_, {"expired", Role::kOperator}, Validity{now - std::chrono::hours(48), now - std::chrono::hours(24)});
   const std::string problem = check_problem(profile);
@@ -395,6 +397,161 @@ TEST_F(Keystore, AnExpiredParticipantIsRefused) {
                                         path("expired/cert.pem")));
   EXPECT_NE(text.exit_code, 0);
   EXPECT_NE(text.output.find("expired"), std::string::npos) << text.output;
+}
+
+// How the check names a keystore file: its absolute path.
+std::string shown(const std::string& file) { return fs::absolute(file).lexically_normal().string(); }
+
+// A private key others may read, or a file or folder others may change (a profile or document
+// anyone may replace can name their own CA), is refused with the path and its mode; with the
+// mode put back the profile checks out again.
+TEST_F(Keystore, TheCheckRefusesFilesOthersMayReadOrChange) {
+  const std::string daemon = path("helixd/profile.xml");
+  ASSERT_EQ(check_problem(daemon), "");
+  auto refused = [&](const std::string& file, mode_t mode, const std::string& problem) {
+    const mode_t original = mode_of(file);
+    ASSERT_EQ(::chmod(file.c_str(), mode), 0) << file;
+    const std::string message = check_problem(daemon);
+    EXPECT_NE(message.find(shown(file) + ": " + problem), std::string::npos) << file << ": " << message;
+    ASSERT_EQ(::chmod(file.c_str(), original), 0) << file;
+    EXPECT_EQ(check_problem(daemon), "") << file;
+  };
+  const std::string key = path("helixd/key.pem");
+  refused(key, 0644, "private key is readable by group or others (mode 0644); chmod 600 it");
+  refused(key, 0640, "private key is readable by group or others (mode 0640); chmod 600 it");
+  refused(key, 0604, "private key is readable by group or others (mode 0604); chmod 600 it");
+  refused(key, 0620, "private key is open to group or others (mode 0620); chmod 600 it");
+  for (const std::string file :
+       {"helixd/profile.xml", "helixd/permissions.p7s", "helixd/cert.pem", "public/governance.p7s",
+        "public/identity_ca.cert.pem", "public/permissions_ca.cert.pem"}) {
+    refused(path(file), 0666, "is writable by group or others (mode 0666); chmod go-w it");
+    refused(path(file), 0664, "is writable by group or others (mode 0664); chmod go-w it");
+  }
+  refused(path("public/governance.p7s"), 0646, "is writable by group or others (mode 0646); chmod go-w it");
+  for (const std::string& folder : {path("helixd"), path("public"), dir_}) {
+    refused(folder, 0777, "folder is writable by group or others (mode 0777); chmod go-w it");
+    refused(folder, 0775, "folder is writable by group or others (mode 0775); chmod go-w it");
+  }
+  refused(dir_, 01777, "folder is writable by group or others (mode 1777); chmod go-w it");
+
+  // Stricter than needed passes: a key only its owner may read, documents nobody may write.
+  ASSERT_EQ(::chmod(key.c_str(), 0400), 0);
+  ASSERT_EQ(::chmod(path("public/governance.p7s").c_str(), 0444), 0);
+  ASSERT_EQ(::chmod(path("helixd").c_str(), 0700), 0);
+  EXPECT_EQ(check_problem(daemon), "");
+  ASSERT_EQ(::chmod(path("helixd").c_str(), 0755), 0);
+
+  // The tool refuses the same way, with bad input's status.
+  ASSERT_EQ(::chmod(key.c_str(), 0644), 0);
+  const auto r = run_command(std::string(HELIX_BIN_DIR) + "/helix security check --profile " + daemon);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(
+      r.output.find(shown(key) + ": private key is readable by group or others (mode 0644); chmod 600 it"),
+      std::string::npos)
+      << r.output;
+  ASSERT_EQ(::chmod(key.c_str(), 0600), 0);
+
+  // `add` does not sign with a CA key others may read.
+  const std::string ca_key = path("private/identity_ca.key.pem");
+  ASSERT_EQ(::chmod(ca_key.c_str(), 0644), 0);
+  try {
+    add_participant(dir_, {"late", Role::kOperator}, 30);
+    ADD_FAILURE() << "signed with a CA key others may read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(shown(ca_key) +
+                                         ": private key is readable by group or others (mode 0644)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path("late")));
+}
+
+// One character of helixd's key changed inside the private scalar: the key still parses and
+// still carries the certificate's public key, so it "matches" the certificate, but it is no key
+// pair (openssl pkey -check says so) and every handshake with it would fail in silence.
+TEST_F(Keystore, TheCheckRefusesACorruptedPrivateKey) {
+  const std::string key = path("helixd/key.pem");
+  std::string text = read_text_file(key);
+  // PKCS#8 of a P-256 key: 36 bytes of header (48 base64 characters), then the 32 bytes of the
+  // private scalar, then the public point.
+  const std::string header = "-----BEGIN PRIVATE KEY-----\nMIGHAgEAMBMGByqGSM49AgEGCCqGSM49AwEHBG0wawIBAQQg";
+  ASSERT_EQ(text.rfind(header, 0), 0u) << text;
+  char& scalar = text[header.size() + 8];
+  scalar = scalar == 'A' ? 'B' : 'A';
+  std::ofstream(key, std::ios::binary | std::ios::trunc) << text;
+  ASSERT_EQ(mode_of(key), 0600u);
+  const auto checked = run_command(openssl("pkey -check -noout -in " + key));
+  EXPECT_NE(checked.exit_code, 0) << checked.output;
+  EXPECT_EQ(run_command(openssl("pkey -pubout -in " + key)).output,
+            run_command(openssl("x509 -noout -pubkey -in " + path("helixd/cert.pem"))).output);
+
+  const std::string problem = check_problem(path("helixd/profile.xml"));
+  EXPECT_NE(problem.find("PKI-DH.private_key': " + shown(key) + ": not a valid private key ("),
+            std::string::npos)
+      << problem;
+  const auto r = run_command(std::string(HELIX_BIN_DIR) + "/helix security check --profile " +
+                             path("helixd/profile.xml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(shown(key) + ": not a valid private key ("), std::string::npos) << r.output;
+}
+
+// A umask of 002 (user private groups) must not make the keystore's files group-writable, which
+// its own check would then refuse.
+TEST(KeystoreInit, APermissiveUmaskMakesNoFileOthersMayChange) {
+  TempDir scratch("helix-keystore-umask");
+  const mode_t previous = ::umask(0002);
+  std::vector<std::string> profiles;
+  try {
+    profiles = init_keystore(scratch.file("ks"), {{"op", Role::kOperator}}, options());
+  } catch (...) {
+    ::umask(previous);
+    throw;
+  }
+  ::umask(previous);
+  for (const auto& entry : fs::recursive_directory_iterator(scratch.file("ks"))) {
+    EXPECT_EQ(mode_of(entry.path().string()) & 022u, 0u) << entry.path();
+  }
+  for (const std::string& profile : profiles) EXPECT_EQ(check_problem(profile), "") << profile;
+}
+
+// X.509's GeneralizedTime ends at 9999-12-31T23:59:59Z.
+constexpr long long kLastX509Second = 253402300799;
+
+TEST(KeystoreInit, ValidityEndsNoLaterThan9999) {
+  const TimePoint now = current_time();
+  const long long most = (kLastX509Second - now.time_since_epoch().count()) / 86400;
+  const std::string bound = "'--days': must be 1.." + std::to_string(most) +
+                            " (certificates cannot be valid past 9999-12-31), got ";
+  for (const long long days : {0LL, -1LL, most + 1, 100000000LL, 2147483647LL}) {
+    try {
+      validity_for_days(static_cast<int>(days), now);
+      ADD_FAILURE() << "accepted " << days << " days";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bound + std::to_string(days)), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(utc_text(validity_for_days(static_cast<int>(most), now).not_after, "%Y-%m-%d"), "9999-12-31");
+
+  TempDir scratch("helix-keystore-days");
+  KeystoreOptions o = options();
+  o.days = static_cast<int>(most + 1);
+  EXPECT_THROW(init_keystore(scratch.file("ks"), {{"op", Role::kOperator}}, o), InputError);
+  o = options();
+  o.ca_days = static_cast<int>(most + 1);
+  EXPECT_THROW(init_keystore(scratch.file("ks"), {{"op", Role::kOperator}}, o), InputError);
+  for (const auto& entry : fs::directory_iterator(scratch.path())) ADD_FAILURE() << "left " << entry.path();
+
+  // The longest validity there is: the files say 9999 and check out.
+  o = options();
+  o.days = static_cast<int>(most - 1);  // a day's margin for midnight UTC while the test runs
+  o.ca_days = o.days;
+  const std::vector<std::string> profiles = init_keystore(scratch.file("ks"), {{"op", Role::kOperator}}, o);
+  const auto end = run_command("openssl x509 -noout -enddate -in " + scratch.file("ks/helixd/cert.pem"));
+  EXPECT_NE(end.output.find(" 9999 GMT"), std::string::npos) << end.output;
+  EXPECT_EQ(utc_text(not_after(read_certificate(scratch.file("ks/helixd/cert.pem"))), "%Y"), "9999");
+  EXPECT_NE(read_text_file(scratch.file("ks/op/permissions.xml")).find("<not_after>9999-12-"),
+            std::string::npos);
+  for (const std::string& profile : profiles) EXPECT_EQ(check_problem(profile), "") << profile;
 }
 
 TEST(HelixSecurityCommand, InitAddAndCheckFromTheCommandLine) {
@@ -430,6 +587,65 @@ TEST(HelixSecurityCommand, InitAddAndCheckFromTheCommandLine) {
   r = run_command(helix + "check --profile " + dir + "/alice/profile.xml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("governance': "), std::string::npos) << r.output;
+}
+
+// The UTC date `days` from now, as the tool prints it.
+std::string date_in_days(long long days) {
+  const time_t t = ::time(nullptr) + static_cast<time_t>(days * 86400);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d", &tm);
+  return text;
+}
+
+TEST(HelixSecurityCommand, DaysPastTheX509RangeAreRefusedBeforeAnythingIsWritten) {
+  TempDir scratch("helix-security-days");
+  const std::string helix = std::string(HELIX_BIN_DIR) + "/helix security ";
+  const std::string dir = scratch.file("ks");
+  for (const std::string days :
+       {"0", "-5", "100000000", "2147483648", "99999999999999999999999", "1e3", "7x"}) {
+    const auto r = run_command(helix + "init --dir " + dir + " --operator alice --days " + days);
+    EXPECT_EQ(r.exit_code, 2) << days << ": " << r.output;
+    EXPECT_NE(r.output.find("'--days': must be 1.."), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" (certificates cannot be valid past 9999-12-31), got " + days + "\n"),
+              std::string::npos)
+        << r.output;
+    // No bound of hundreds of digits: the longest number is what was given.
+    size_t longest = 0;
+    for (size_t at = r.output.find_first_of("0123456789"); at != std::string::npos;
+         at = r.output.find_first_of("0123456789", at)) {
+      const size_t end = r.output.find_first_not_of("0123456789", at);
+      longest = std::max(longest, (end == std::string::npos ? r.output.size() : end) - at);
+      at = end;
+    }
+    EXPECT_LE(longest, std::max<size_t>(days.size(), 7)) << r.output;
+    EXPECT_FALSE(fs::exists(dir)) << days;
+    for (const auto& entry : fs::directory_iterator(scratch.path()))
+      ADD_FAILURE() << days << " left " << entry.path();
+  }
+
+  // 100000 days fit (to about 2300): the date printed is the certificates'.
+  const std::string before = date_in_days(100000);
+  auto r = run_command(helix + "init --dir " + dir + " --operator alice --days 100000");
+  const std::string after = date_in_days(100000);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.output.find("certificates valid until " + before) != std::string::npos ||
+              r.output.find("certificates valid until " + after) != std::string::npos)
+      << before << "\n"
+      << r.output;
+  r = run_command(helix + "check --profile " + dir + "/alice/profile.xml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.output.find("certificate valid until " + before) != std::string::npos ||
+              r.output.find("certificate valid until " + after) != std::string::npos)
+      << before << "\n"
+      << r.output;
+
+  r = run_command(helix + "add --dir " + dir + " --observer bob --days 0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("(certificates cannot be valid past 9999-12-31), got 0\n"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/bob"));
 }
 
 }  // namespace

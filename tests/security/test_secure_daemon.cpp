@@ -6,6 +6,8 @@
 // and keystore, so the tests run in parallel with the rest of the suite; 178 has no helixd.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <linux/if_ether.h>
 #include <linux/if_packet.h>
 #include <net/if.h>
@@ -13,6 +15,7 @@
 #include <netinet/udp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <cmath>
@@ -29,6 +32,7 @@
 #include <regex>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "child_process.hpp"
@@ -294,6 +298,13 @@ TEST(SecureHelixd, TheOperatorMovesTheArmTheObserverOnlyWatches) {
   EXPECT_NE(r.output.find("helixctl: not permitted to command this daemon (observer identity obs)"),
             std::string::npos)
       << r.output;
+  // That one line is all it prints: Fast DDS's own log (ten coloured [SECURITY Error] lines)
+  // only with --dds-log.
+  EXPECT_EQ(r.output.find("SECURITY"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  r = run_command(arm.ctl("obs", "--dds-log move-joints --deg 0 0 0 -90 0 90 0"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("SECURITY"), std::string::npos) << r.output;
   r = run_command(arm.ctl("obs", "stop"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -500,7 +511,7 @@ TEST(SecureHelixd, ATamperedGovernanceOrPermissionsFileStopsThatParticipant) {
 
 TEST(SecureHelixd, AnExpiredCertificateIsRefused) {
   SecureArm arm(175);
-  const auto now = std::chrono::system_clock::now();
+  const TimePoint now = current_time();
   const Validity expired{now - std::chrono::hours(72), now - std::chrono::hours(24)};
   // helixd's own identity re-issued as expired by the keystore's identity CA.
   const Certificate ca = read_certificate(arm.file("public/identity_ca.cert.pem"));
@@ -530,6 +541,31 @@ TEST(SecureHelixd, AnExpiredCertificateIsRefused) {
   RawClient raw(arm.domain(), arm.prefix(), properties_of(files_of(arm, "late")));
   EXPECT_FALSE(raw.created()) << "Fast DDS accepted an expired identity";
   EXPECT_TRUE(near(arm.joints(), kStart)) << text(arm.joints());
+}
+
+// helixd runs the permission check of `helix security check`: a key others may read, or a
+// profile or folder others may change, and it does not start; with the modes put back it does.
+TEST(SecureHelixd, AKeyOthersMayReadOrAFileOthersMayChangeStopsIt) {
+  SecureArm arm(180);
+  const std::vector<std::tuple<std::string, mode_t, std::string>> cases = {
+      {arm.file("helixd/key.pem"), 0644,
+       "private key is readable by group or others (mode 0644); chmod 600 it"},
+      {arm.file("helixd/profile.xml"), 0666, "is writable by group or others (mode 0666); chmod go-w it"},
+      {arm.file("public"), 0777, "folder is writable by group or others (mode 0777); chmod go-w it"}};
+  for (const auto& [file, mode, problem] : cases) {
+    struct stat st {};
+    ASSERT_EQ(::stat(file.c_str(), &st), 0) << file;
+    ASSERT_EQ(::chmod(file.c_str(), mode), 0) << file;
+    ChildProcess& daemon = arm.start_daemon();
+    ASSERT_TRUE(daemon.wait_for_exit(std::chrono::seconds(20)))
+        << "helixd ran with " << file << " open to others";
+    EXPECT_EQ(daemon.exit_code(), 2);
+    EXPECT_NE(daemon.log().find(file + ": " + problem), std::string::npos) << daemon.log();
+    ASSERT_EQ(::chmod(file.c_str(), st.st_mode & 07777), 0) << file;
+  }
+  ChildProcess& daemon = arm.start_daemon();
+  ASSERT_TRUE(wait_for_daemon(arm, daemon)) << daemon.log();
+  EXPECT_TRUE(daemon.running());
 }
 
 // Every UDP datagram on the loopback interface to or from a port range, read with a packet

@@ -47,7 +47,10 @@ TEST(ExitCodes, EveryHelixParseErrorIsBadInputWithOneLine) {
   } cases[] = {
       {"", "A subcommand is required"},                                      // was 106
       {"kin", "A subcommand is required"},                                   // was 106
-      {"frobnicate", "A subcommand is required"},                            // was 109
+      {"frobnicate", "unknown subcommand 'frobnicate' of 'helix' (one of: "},   // was 109
+      {"kin fkk", "unknown subcommand 'fkk' of 'helix kin' (did you mean 'fk'?)"},
+      {"plot robt", "unknown subcommand 'robt' of 'helix plot' (did you mean 'robot'?)"},
+      {"kinn fk", "unknown subcommand 'kinn' of 'helix' (did you mean 'kin'?)"},
       {"kin fk --no-such-option 0 0 0 0 0 0 0", "--no-such-option"},         // was 109
       {"kin fk 0 0 x 0 0 0 0", "x"},                                         // was 105
       {"reach --goal 0.5 0", "--goal"},                                      // was 114
@@ -106,7 +109,8 @@ TEST(ExitCodes, AReachThatDoesNotConvergeIsFailedNotNoDaemon) {
 // The simulated driver too (its CLI11 errors had been 105-114).
 TEST(ExitCodes, SimDriverParseErrorsAreBadInput) {
   if (!std::filesystem::exists(kBin + "/helix-sim-driver")) GTEST_SKIP() << "built without the daemon";
-  for (const char* args : {"--no-such-option", "--joints 0", "--rate fast", "--domain ''", "--joints 7 --q0-deg 1 2"}) {
+  for (const char* args : {"--no-such-option", "--joints 0", "--rate fast", "--domain ''", "--joints 7 --q0-deg 1 2", "--rate nan",
+                           "--lag nan", "--duration nan"}) {
     const ToolRun r = run(kBin + "/helix-sim-driver " + args);
     EXPECT_EQ(r.status, 2) << "helix-sim-driver " << args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("helix-sim-driver: ", 0), 0u) << "helix-sim-driver " << args << "\n" << r.err;
@@ -114,13 +118,24 @@ TEST(ExitCodes, SimDriverParseErrorsAreBadInput) {
   }
 }
 
+TEST(ExitCodes, HelixctlTyposNameTheNearestSubcommand) {
+  if (!std::filesystem::exists(kBin + "/helixctl")) GTEST_SKIP() << "built without the daemon";
+  const ToolRun r = run(kBin + "/helixctl --domain 142 --prefix nobody statuss");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "helixctl: unknown subcommand 'statuss' of 'helixctl' (did you mean 'status'?) (see helixctl --help)\n");
+}
+
 TEST(ExitCodes, HelixdParseErrorsAreBadInput) {
   for (const char* args : {"--no-such-option", "--sim-time", "--ticks 10", "--sim-time --script x --ticks -3",
-                           "--log-max-mb -1", "--config ''"}) {
+                           "--log-max-mb -1", "--log-max-mb nan", "--log-max-mb inf", "--config ''"}) {
     const ToolRun r = run(kBin + "/helixd " + args);
     EXPECT_EQ(r.status, 2) << "helixd " << args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("helixd: ", 0), 0u) << "helixd " << args << "\n" << r.err;
   }
+  // nan passes every range check (it compares false both ways): it once started a daemon whose
+  // log never rotated.
+  const ToolRun nan_size = run(kBin + "/helixd --log-max-mb nan");
+  EXPECT_NE(nan_size.err.find("'nan' is not a finite number"), std::string::npos) << nan_size.err;
   const ToolRun dir = run(kBin + "/helixd --config " + kSource + "/config --sim-time --script x --ticks 1");
   EXPECT_EQ(dir.status, 2);
   EXPECT_EQ(dir.err, "helixd: " + kSource + "/config: is a directory, not a file\n");

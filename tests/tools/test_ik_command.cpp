@@ -81,11 +81,16 @@ TEST(IkCommand, NewtonFromGivenSeedLeavesLimits) {
 }
 
 TEST(IkCommand, BadLineIsNamedAndExitIsNonZero) {
-  const std::string input = std::string(kReachable) + "1 2 3 oops\n";
+  // A bad line among good ones: every good line is answered, the bad one in its place.
+  const std::string input = std::string(kReachable) + "1 2 3 oops\n" + kReachable;
   const IkRun run = run_ik("--batch", input);
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_EQ(run.lines.size(), 1u);  // the good line before it was answered
-  EXPECT_NE(run.stderr_text.find("<stdin>:2"), std::string::npos) << run.stderr_text;
+  EXPECT_EQ(run.exit_code, 2);
+  ASSERT_EQ(run.lines.size(), 3u) << run.stderr_text;
+  EXPECT_EQ(fields(run.lines[0])[0], "ok");
+  EXPECT_EQ(run.lines[1], "fail bad_input");
+  EXPECT_EQ(run.lines[2], run.lines[0]);
+  EXPECT_NE(run.stderr_text.find("<stdin>:2: 'T': not a finite number: 'oops'"), std::string::npos) << run.stderr_text;
+  EXPECT_NE(run.stderr_text.find("1 of 3 lines were bad input"), std::string::npos) << run.stderr_text;
   const IkRun short_line = run_ik("--batch", "1 0 0 0\n");
   EXPECT_NE(short_line.exit_code, 0);
   EXPECT_NE(short_line.stderr_text.find("<stdin>:1"), std::string::npos) << short_line.stderr_text;

@@ -88,11 +88,26 @@ TEST(TrajCommand, BatchPrintsOneAnswerPerLine) {
   EXPECT_EQ(run.lines[2], "fail target_outside_range");  // A1 stops at 2.8973
 }
 
-TEST(TrajCommand, BatchStopsAtABadLine) {
-  const TrajRun run = run_traj("--model " + kFci + " --batch", "0 0 0\n");
+// A bad line is answered in its place and the lines after it still are; a start outside the
+// range is refused as --from refuses it.
+TEST(TrajCommand, BatchAnswersEveryLineAroundABadOne) {
+  const std::string rest7 = "0 0 0 0 0 0 0  0 0 0 0 0 0 0 ";
+  const std::string good = "0 0 0 -1.5 0 1.5 0  " + rest7 + "0.5 0.2 -0.3 -1 0.1 2 0.4\n";
+  const std::string outside = "9 0 0 -1.5 0 1.5 0  " + rest7 + "0.5 0.2 -0.3 -1 0.1 2 0.4\n";
+  const TrajRun run = run_traj("--model " + kFci + " --batch", good + "0 0 0\n" + outside + good);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.stderr_text.find("<stdin>:1"), std::string::npos) << run.stderr_text;
-  EXPECT_NE(run.stderr_text.find("expected 28 numbers, got 3"), std::string::npos) << run.stderr_text;
+  ASSERT_EQ(run.lines.size(), 4u) << run.stderr_text;
+  EXPECT_EQ(split(run.lines[0])[0], "ok");
+  EXPECT_EQ(run.lines[1], "fail bad_input");
+  EXPECT_EQ(run.lines[2], "fail bad_input");
+  EXPECT_EQ(run.lines[3], run.lines[0]);
+  EXPECT_NE(run.stderr_text.find("<stdin>:2: 'q0 dq0 ddq0 qT': expected 28 numbers, got 3"), std::string::npos)
+      << run.stderr_text;
+  EXPECT_NE(run.stderr_text.find("<stdin>:3: 'q0': joint 1 at 9 rad is outside [-2.8973, 2.8973]"), std::string::npos)
+      << run.stderr_text;
+  const TrajRun from = run_traj("--model " + kFci + " --from 9 0 0 -1.5 0 1.5 0 --to 0.5 0.2 -0.3 -1 0.1 2 0.4", "");
+  EXPECT_EQ(from.exit_code, 2);
+  EXPECT_NE(from.stderr_text.find("joint 1 at 9 rad is outside [-2.8973, 2.8973]"), std::string::npos) << from.stderr_text;
 }
 
 TEST(TrajCommand, MotionCsvStartsAtTheStartEndsAtTheTargetAndPassesTheChecks) {

@@ -9,11 +9,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "helix/input_error.hpp"
 
@@ -50,6 +52,77 @@ inline int first_empty_argument(int argc, char** argv) {
   return 0;
 }
 
+// Edit distance (insertions, deletions, substitutions; an adjacent swap counts 2).
+inline size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// When the command line names, where a subcommand is expected, a word that is none: "unknown
+// subcommand 'fkk' of 'helix kin' (did you mean 'fk'?)", or the list of them when none is
+// close; "" otherwise. CLI11 alone says "A subcommand is required" or "The following arguments
+// were not expected", naming neither the word nor what was meant.
+inline std::string unknown_subcommand(CLI::App& app, int argc, char** argv, const std::string& tool) {
+  CLI::App* current = &app;
+  std::string path = tool;
+  for (int i = 1; i < argc; ++i) {
+    const std::string token = argv[i];
+    if (token == "--") return "";
+    if (token.size() > 1 && token[0] == '-') {
+      if (token.find('=') != std::string::npos) continue;
+      const CLI::Option* option = current->get_option_no_throw(token);
+      if (option != nullptr && option->get_items_expected_min() > 0) i += option->get_items_expected_min();
+      continue;
+    }
+    const std::vector<CLI::App*> subcommands = current->get_subcommands([](CLI::App*) { return true; });
+    if (subcommands.empty()) return "";  // a leaf's own argument
+    CLI::App* next = nullptr;
+    std::string nearest, names;
+    size_t best = 3;  // at most two edits away counts as a typo
+    for (CLI::App* sub : subcommands) {
+      if (sub->check_name(token)) next = sub;
+      const size_t d = edit_distance(token, sub->get_name());
+      if (d < best && d < token.size()) {
+        best = d;
+        nearest = sub->get_name();
+      }
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (next == nullptr) {
+      const std::string shown = token.size() > 80 ? token.substr(0, 80) + "..." : token;
+      return "unknown subcommand '" + shown + "' of '" + path + "'" +
+             (nearest.empty() ? " (one of: " + names + ")" : " (did you mean '" + nearest + "'?)");
+    }
+    current = next;
+    path += " " + token;
+  }
+  return "";
+}
+
+// exit_status_of for the error app.parse(argc, argv) threw, with a misspelt subcommand named
+// (unknown_subcommand) instead of CLI11's message.
+inline int parse_error_status(CLI::App& app, const CLI::ParseError& e, int argc, char** argv, const std::string& tool) {
+  const bool misplaced_word =
+      dynamic_cast<const CLI::RequiredError*>(&e) != nullptr || dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr;
+  if (misplaced_word) {
+    if (const std::string typo = unknown_subcommand(app, argc, argv, tool); !typo.empty()) {
+      std::cerr << tool << ": " << typo << " (see " << tool << " --help)\n";
+      return kExitBadInput;
+    }
+  }
+  return exit_status_of(app, e, tool);
+}
+
 // Parses the command line. nullopt: it is good, go on; otherwise the status to exit with (as
 // exit_status_of; an empty argument is bad input too). Subcommand callbacks run inside and may
 // throw anything: use run_command_line to map those as well.
@@ -61,7 +134,7 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return exit_status_of(app, e, tool);
+    return parse_error_status(app, e, argc, argv, tool);
   }
   return std::nullopt;
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/cli_exit.hpp"
+#include "common/cli_number.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_arm_backend.hpp"
 #include "dds/dds_participant.hpp"
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
   double rate_hz = 1000.0;
   double lag_s = 0.005;
   double duration_s = 0.0;
+  bool dds_log = false;
   app.add_option("--profile", dds.profile_file, "Fast DDS XML profile file")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
@@ -110,13 +112,14 @@ int main(int argc, char** argv) {
   app.add_option("--prefix", dds.topic_prefix, "topic prefix (as helixd's)")->capture_default_str();
   app.add_option("--joints", joints, "joint count")->check(CLI::Range(1, 8))->capture_default_str();
   app.add_option("--q0-deg", q0_deg, "initial joint values, degrees")->capture_default_str();
-  app.add_option("--rate", rate_hz, "state rate, Hz")->check(CLI::Range(1.0, 10000.0))
+  app.add_option("--rate", rate_hz, "state rate, Hz")->check(helix::cli::kFiniteNumber & CLI::Range(1.0, 10000.0))
       ->capture_default_str();
   app.add_option("--lag", lag_s, "first-order lag time constant, s (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(helix::cli::kFiniteNumber & CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--duration", duration_s, "stop after this many seconds (0: run until SIGINT)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(helix::cli::kFiniteNumber & CLI::NonNegativeNumber);
+  app.add_flag("--dds-log", dds_log, "show Fast DDS's own log");
   if (const std::optional<int> status = helix::cli::parse_command_line(app, argc, argv, "helix-sim-driver")) {
     return *status;
   }
@@ -125,6 +128,7 @@ int main(int argc, char** argv) {
               << q0_deg.size() << "\n";
     return helix::cli::kExitBadInput;
   }
+  helix::dds::show_fast_dds_log(dds_log);
   std::vector<double> q(static_cast<size_t>(joints));
   for (int i = 0; i < joints; ++i) q[i] = q0_deg[i] * M_PI / 180.0;
   std::signal(SIGINT, [](int) { g_stop.store(true); });

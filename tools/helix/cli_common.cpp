@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "config/data_files.hpp"
+#include "helix/quoted_token.hpp"
 #include "helix/model/model_source.hpp"
 
 namespace helix::cli {
@@ -29,29 +30,45 @@ void for_each_batch_line(std::istream& in, size_t expected_count, const std::str
                          const std::function<void(int, const std::vector<double>&)>& fn) {
   std::string line;
   int number = 0;
+  int bad_lines = 0;
+  int first_bad = 0;
   std::vector<double> values;
   while (std::getline(in, line)) {
     ++number;
     const size_t hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
-    std::istringstream fields(line);
-    std::string token;
-    values.clear();
-    while (fields >> token) {
-      char* end = nullptr;
-      const double v = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
-        throw InputError("<stdin>", number, what, "not a finite number: '" + token + "'");
+    try {
+      std::istringstream fields(line);
+      std::string token;
+      values.clear();
+      while (fields >> token) {
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
+          throw InputError("<stdin>", number, what, "not a finite number: " + quoted_token(token));
+        }
+        values.push_back(v);
       }
-      values.push_back(v);
+      if (values.empty()) continue;
+      if (values.size() != expected_count) {
+        throw InputError("<stdin>", number, what,
+                         "expected " + std::to_string(expected_count) + " numbers, got " +
+                             std::to_string(values.size()));
+      }
+      fn(number, values);
+    } catch (const InputError& e) {
+      // Answered in place, so the answers stay one per record and none after it is lost.
+      std::fflush(stdout);
+      std::fprintf(stderr, "helix: %s\n", e.what());
+      std::printf("fail bad_input\n");
+      std::fflush(stdout);
+      if (bad_lines++ == 0) first_bad = number;
     }
-    if (values.empty()) continue;
-    if (values.size() != expected_count) {
-      throw InputError("<stdin>", number, what,
-                       "expected " + std::to_string(expected_count) + " numbers, got " +
-                           std::to_string(values.size()));
-    }
-    fn(number, values);
+  }
+  if (bad_lines > 0) {
+    throw InputError("<stdin>", first_bad, what,
+                     std::to_string(bad_lines) + " of " + std::to_string(number) +
+                         " lines were bad input (answered 'fail bad_input'; the first is this line)");
   }
 }
 

@@ -51,8 +51,10 @@ void with_arm_model(const RobotDescription& robot, const std::string& tool, Fn&&
 }
 
 // Reads --batch input: one record per line, numbers separated by whitespace, '#' starts a
-// comment, blank lines skipped. fn(line_number, values) handles one record. A line with a
-// non-number or with a count other than expected_count throws InputError naming the line.
+// comment, blank lines skipped. fn(line_number, values) handles one record. A bad line (a
+// non-number, a count other than expected_count, or a record fn refuses with InputError) is
+// answered "fail bad_input" on stdout with its error on stderr, and reading goes on: every good
+// line is answered. After the last line, InputError naming the first bad line and the count.
 void for_each_batch_line(std::istream& in, size_t expected_count, const std::string& what,
                          const std::function<void(int, const std::vector<double>&)>& fn);
 

@@ -25,6 +25,9 @@ struct SecurityOptions {
   std::vector<std::string> observers;
   std::vector<std::string> drivers;
   KeystoreOptions keystore;
+  // As text, checked by parse_validity_days: CLI11 reads "010" as octal, and its range checks
+  // print their double bounds in full (309 digits).
+  std::string days = std::to_string(KeystoreOptions{}.days);
   std::string profile;
   std::string profile_name = kSecureProfileName;
 };
@@ -37,19 +40,26 @@ std::vector<ParticipantSpec> clients_of(const SecurityOptions& o) {
   return clients;
 }
 
-void print_participant(const std::string& profile) {
-  const Properties properties = read_profile_properties(profile, kSecureProfileName);
-  const ParticipantIdentity id = check_security_properties(properties, profile);
+ParticipantIdentity checked_participant(const std::string& profile) {
+  return check_security_properties(read_profile_properties(profile, kSecureProfileName), profile);
+}
+
+void print_participant(const ParticipantIdentity& id, const std::string& profile) {
   std::printf("  %-8s %-16s %s\n", id.role.c_str(), id.name.c_str(), profile.c_str());
 }
 
 void run_init(const SecurityOptions& o) {
-  const std::vector<std::string> profiles = init_keystore(o.dir, clients_of(o), o.keystore);
+  KeystoreOptions keystore = o.keystore;
+  keystore.days = parse_validity_days(o.days);
+  const std::vector<std::string> profiles = init_keystore(o.dir, clients_of(o), keystore);
+  std::vector<ParticipantIdentity> ids;
+  for (const std::string& profile : profiles) ids.push_back(checked_participant(profile));
   const std::string root = fs::path(profiles.front()).parent_path().parent_path().string();  // DIR/helixd/..
-  std::printf("keystore %s: identity CA and permissions CA (separate), topics %s/..., certificates valid until %s\n",
-              root.c_str(), o.keystore.topic_prefix.c_str(),
-              utc_text(std::chrono::system_clock::now() + std::chrono::hours(24) * o.keystore.days, "%Y-%m-%d").c_str());
-  for (const std::string& profile : profiles) print_participant(profile);
+  std::printf(
+      "keystore %s: identity CA and permissions CA (separate), topics %s/..., certificates valid until %s\n",
+      root.c_str(), keystore.topic_prefix.c_str(),
+      utc_text(ids.front().certificate_expires, "%Y-%m-%d").c_str());
+  for (size_t i = 0; i < profiles.size(); ++i) print_participant(ids[i], profiles[i]);
   std::printf("helixd.yaml:  dds: {profile_file: %s/helixd/profile.xml, profile_name: %s}\n", root.c_str(),
               kSecureProfileName);
   if (!o.operators.empty()) {
@@ -63,7 +73,8 @@ void run_init(const SecurityOptions& o) {
 void run_add(const SecurityOptions& o) {
   const std::vector<ParticipantSpec> clients = clients_of(o);
   if (clients.size() != 1) throw InputError("", 0, "--operator/--observer/--driver", "give exactly one participant to add");
-  print_participant(add_participant(o.dir, clients.front(), o.keystore.days));
+  const std::string profile = add_participant(o.dir, clients.front(), parse_validity_days(o.days));
+  print_participant(checked_participant(profile), profile);
 }
 
 void run_check(const SecurityOptions& o) {
@@ -92,8 +103,8 @@ void register_security_command(CLI::App& app) {
   init->add_option("--observer", o.observers, "client that may only watch");
   init->add_option("--driver", o.drivers, "external arm driver (backend: external)");
   init->add_option("--prefix", o.keystore.topic_prefix, "helixd's topic prefix")->capture_default_str();
-  init->add_option("--days", o.keystore.days, "validity of identities and permissions")
-      ->check(CLI::PositiveNumber)
+  init->add_option("--days", o.days, "validity of identities and permissions (ending by 9999-12-31)")
+      ->type_name("INT")
       ->capture_default_str();
   init->add_option("--base-profile", o.keystore.base_profile, "Fast DDS XML file with the transport settings")
       ->check(CLI::ExistingFile)
@@ -107,8 +118,8 @@ void register_security_command(CLI::App& app) {
   add->add_option("--operator", o.operators, "client that may command helixd")->expected(1);
   add->add_option("--observer", o.observers, "client that may only watch")->expected(1);
   add->add_option("--driver", o.drivers, "external arm driver (backend: external)")->expected(1);
-  add->add_option("--days", o.keystore.days, "validity of the identity and permissions")
-      ->check(CLI::PositiveNumber)
+  add->add_option("--days", o.days, "validity of the identity and permissions (ending by 9999-12-31)")
+      ->type_name("INT")
       ->capture_default_str();
   add->callback([options] { run_add(*options); });
 

@@ -41,10 +41,11 @@ JointVector<N> to_vector(const std::vector<double>& v) {
 }
 
 template <int N>
-void check_inside_range(const ArmModel<N>& model, const JointVector<N>& q, const std::string& what) {
+void check_inside_range(const ArmModel<N>& model, const JointVector<N>& q, const std::string& what,
+                        const std::string& file = "<command line>", int line = 0) {
   for (int i = 0; i < N; ++i) {
     if (q(i) < model.q_min_rad(i) || q(i) > model.q_max_rad(i)) {
-      throw InputError("<command line>", 0, what,
+      throw InputError(file, line, what,
                        "joint " + std::to_string(i + 1) + " at " + format_number(q(i)) + " rad is outside [" +
                            format_number(model.q_min_rad(i)) + ", " + format_number(model.q_max_rad(i)) + "]");
     }
@@ -61,7 +62,7 @@ void print_limits(const OtgLimits<N>& l) {
 template <int N>
 void run_batch(const ArmModel<N>& model, const OtgLimits<N>& l) {
   JerkLimitedTrajectory<N> trajectory;
-  for_each_batch_line(std::cin, 4 * N, "q0 dq0 ddq0 qT", [&](int, const std::vector<double>& v) {
+  for_each_batch_line(std::cin, 4 * N, "q0 dq0 ddq0 qT", [&](int line, const std::vector<double>& v) {
     OtgState<N> s;
     JointVector<N> target;
     for (int i = 0; i < N; ++i) {
@@ -70,6 +71,8 @@ void run_batch(const ArmModel<N>& model, const OtgLimits<N>& l) {
       s.ddq(i) = v[static_cast<size_t>(2 * N + i)];
       target(i) = v[static_cast<size_t>(3 * N + i)];
     }
+    // The start is checked as --from is; the target is the planner's (target_outside_range).
+    check_inside_range(model, s.q, "q0", "<stdin>", line);
     const OtgStatus status = trajectory.plan(s, target, l, model.q_min_rad, model.q_max_rad);
     if (status == OtgStatus::kOk) {
       std::printf("ok %s\n", format_number(trajectory.duration()).c_str());

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/cli_exit.hpp"
+#include "common/cli_number.hpp"
 #include "config/trajectory_csv.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_client.hpp"
@@ -43,24 +44,18 @@ using helix::cli::kExitDone;
 using helix::cli::kExitNoDaemon;
 constexpr double kDegToRad = M_PI / 180.0;
 
+// The first SIGINT/SIGTERM, and a second one (while the interrupted motion is being stopped).
 std::atomic<bool> g_interrupted{false};
+std::atomic<bool> g_interrupted_again{false};
 
-// Every number on the command line: the whole argument must be one finite number. CLI11 alone
-// reads '' as 0 (an empty argument moved the arm) and accepts nan and inf.
-const CLI::Validator kFiniteNumber(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
-      if (!std::isfinite(value)) return "'" + text + "' is not a finite number";
-      return "";
-    },
-    "NUMBER");
+using helix::cli::kFiniteNumber;
 
 struct Options {
   helix::dds::DdsSettings dds;
   double timeout_s = 5.0;
   bool no_wait = false;
+  bool no_stop_on_interrupt = false;
+  bool dds_log = false;
   // move-joints
   std::vector<double> q;
   bool degrees = false;
@@ -94,9 +89,10 @@ int fail_no_daemon(const Options& o) {
   return kExitNoDaemon;
 }
 
+// Below the ids helixd keeps for its own (ROS 2 trajectories), which it rejects from a client.
 uint32_t fresh_request_id() {
   std::random_device device;
-  std::uniform_int_distribution<uint32_t> pick(1, 0xffffffffu);
+  std::uniform_int_distribution<uint32_t> pick(1, helix::dds::kFirstDaemonRequestId - 1);
   return pick(device);
 }
 
@@ -139,10 +135,14 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
         for (size_t i = 0; i < 16; ++i) r.T_target[i] = o.T[i];
       } else {
         if (o.xyz.size() != 3) {
-          throw helix::InputError("", 0, "--xyz", "give 16 numbers, or --xyz x y z [--rpy r p y]");
+          throw helix::InputError("", 0, "--xyz", "give 16 numbers, or --xyz x y z --rpy r p y");
+        }
+        // No default orientation: identity would turn a tool that points down by half a turn.
+        if (o.rpy.empty()) {
+          throw helix::InputError("", 0, "--rpy", "needed with --xyz: the tool's orientation (180 0 0 --deg points it down)");
         }
         const double a = o.degrees ? kDegToRad : 1.0;
-        const std::vector<double> rpy = o.rpy.empty() ? std::vector<double>{0, 0, 0} : o.rpy;
+        const std::vector<double>& rpy = o.rpy;
         // Fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
         const Eigen::Matrix3d R =
             (Eigen::AngleAxisd(rpy[2] * a, Eigen::Vector3d::UnitZ()) *
@@ -201,6 +201,44 @@ MotionRequest build_request(RequestKind kind, const Options& o) {
 int interrupted_exit() {
   std::cerr << "helixctl: interrupted\n";
   return kExitRefused;
+}
+
+// Ctrl-C during a motion stops the arm, as every robot CLI does: a stop request, then the wait
+// for the arm at rest. A second Ctrl-C leaves at once (the stop goes on in helixd).
+int stop_after_interrupt(DdsClient& client, const Options& o) {
+  std::cerr << "helixctl: interrupted: stopping the arm (Ctrl-C again leaves at once)\n";
+  client.set_interrupt(&g_interrupted_again);
+  MotionRequest stop;
+  stop.id = fresh_request_id();
+  stop.kind = RequestKind::kStop;
+  if (const helix::dds::SendStatus sent = client.send(stop); sent != helix::dds::SendStatus::kWritten) {
+    std::cerr << "helixctl: could not send stop: " << helix::dds::to_string(sent) << "\n";
+    return kExitNoDaemon;
+  }
+  const auto give_up = std::chrono::steady_clock::now() + Seconds(o.timeout_s);
+  while (!g_interrupted_again.load() && std::chrono::steady_clock::now() < give_up) {
+    MotionReply reply;
+    if (!client.next_reply(reply, Seconds(0.05)) || reply.request_id != stop.id) continue;
+    const std::string reason = helix::dds::reason_text(reply.reason);
+    switch (reply.kind) {
+      case ReplyKind::kAccepted:
+        break;
+      case ReplyKind::kCompleted:
+        std::cerr << "helixctl: stopped: the arm is at rest (state holding)\n";
+        return kExitRefused;
+      case ReplyKind::kRejected:
+      case ReplyKind::kFailed:
+        std::cerr << "helixctl: stop " << (reply.kind == ReplyKind::kRejected ? "rejected" : "failed") << ": " << reason
+                  << "\n";
+        return kExitRefused;
+    }
+  }
+  if (g_interrupted_again.load()) {
+    std::cerr << "helixctl: interrupted again: left while the arm brakes\n";
+    return kExitRefused;
+  }
+  std::cerr << "helixctl: no reply to stop within " << o.timeout_s << " s\n";
+  return kExitNoDaemon;
 }
 
 int send_request(const MotionRequest& request, const Options& o) {
@@ -279,8 +317,13 @@ int send_request(const MotionRequest& request, const Options& o) {
       return kExitNoDaemon;
     }
   }
-  std::cerr << "helixctl: interrupted (the request keeps running in helixd)\n";
-  return kExitRefused;
+  if (progress_shown) std::cout << "\n";
+  const bool moves_the_arm = kind != RequestKind::kRecover && !helix::runtime::uses(kind, helix::runtime::kBrakes);
+  if (!moves_the_arm || o.no_stop_on_interrupt) {
+    std::cerr << "helixctl: interrupted (the request keeps running in helixd)\n";
+    return kExitRefused;
+  }
+  return stop_after_interrupt(client, o);
 }
 
 int show_state(const Options& o) {
@@ -334,7 +377,9 @@ int show_status(const Options& o) {
               static_cast<unsigned long long>(counters.dropped_samples),
               static_cast<unsigned long long>(counters.rejected_requests),
               static_cast<unsigned long long>(counters.refused_requests));
-  std::printf("ros2 trajectories refused %llu\n", static_cast<unsigned long long>(counters.ros2_trajectories_refused));
+  std::printf("ros2 trajectories refused %llu replaced or stopped %llu\n",
+              static_cast<unsigned long long>(counters.ros2_trajectories_refused),
+              static_cast<unsigned long long>(counters.ros2_trajectories_superseded));
   return kExitDone;
 }
 
@@ -358,6 +403,9 @@ int main(int argc, char** argv) {
       ->check(kFiniteNumber & CLI::Range(1e-3, 3600.0))
       ->capture_default_str();
   app.add_flag("--no-wait", o.no_wait, "return once the request is accepted");
+  app.add_flag("--dds-log", o.dds_log, "show Fast DDS's own log (off: helix names each refusal in one line)");
+  app.add_flag("--no-stop-on-interrupt", o.no_stop_on_interrupt,
+               "Ctrl-C during a motion leaves it running (default: sends stop and waits for rest)");
 
   // One subcommand per request kind, named and described by its row of the request-kind table
   // (types/request_kinds.hpp); its options are its own, below.
@@ -372,11 +420,11 @@ int main(int argc, char** argv) {
   move_joints->add_option("--speed", o.speed, "fraction of the velocity limits, [0.001, 1]")
       ->check(kFiniteNumber & CLI::Range(helix::runtime::kMinSpeedScale, 1.0));
 
-  // The goal pose of move-pose and move-linear: 16 numbers, or --xyz [--rpy] [--deg].
+  // The goal pose of move-pose and move-linear: 16 numbers, or --xyz --rpy [--deg].
   const auto add_pose_options = [&o](CLI::App* command) {
     command->add_option("T", o.T, "16 numbers, row-major 4x4")->check(kFiniteNumber);
     command->add_option("--xyz", o.xyz, "position, m")->expected(3)->check(kFiniteNumber);
-    command->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes)")->expected(3)->check(kFiniteNumber);
+    command->add_option("--rpy", o.rpy, "roll pitch yaw, rad (fixed axes); needed with --xyz")->expected(3)->check(kFiniteNumber);
     command->add_flag("--deg", o.degrees, "--rpy in degrees");
   };
   auto* move_pose = add_kind_command(RequestKind::kMovePose);
@@ -424,10 +472,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return helix::cli::exit_status_of(app, e, "helixctl");  // help: 0; a mistake: one line, 2
+    return helix::cli::parse_error_status(app, e, argc, argv, "helixctl");  // help: 0; a mistake: one line, 2
   }
-  std::signal(SIGINT, [](int) { g_interrupted.store(true); });
-  std::signal(SIGTERM, [](int) { g_interrupted.store(true); });
+  helix::dds::show_fast_dds_log(o.dds_log);
+  const auto on_signal = [](int) { (g_interrupted.exchange(true) ? g_interrupted_again : g_interrupted).store(true); };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   // The request is built (and its arguments checked) before any daemon is looked for: bad
   // input is exit 2 whether or not a daemon runs.
   const auto send = [&o](RequestKind kind) { return send_request(build_request(kind, o), o); };

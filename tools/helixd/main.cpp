@@ -10,6 +10,7 @@
 
 #include "backend/simulated_arm.hpp"
 #include "common/cli_exit.hpp"
+#include "common/cli_number.hpp"
 #include "clock/clock.hpp"
 #include "config/data_files.hpp"
 #include "config/daemon_config.hpp"
@@ -232,9 +233,11 @@ int main(int argc, char** argv) {
   app.add_option("--log", log_file,
                  "per-tick CSV log (--sim-time: written atomically at the end; steady clock: by a logging thread, "
                  "whole rows, rotated by size)");
+  [[maybe_unused]] bool dds_log = false;
+  app.add_flag("--dds-log", dds_log, "show Fast DDS's own log (off: helixd names each refusal in one line)");
   app.add_option("--log-max-mb", log_max_mb,
                  "steady clock: rotate the log beyond this size to FILE.1 (one previous file kept); 0: never")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(helix::cli::kFiniteNumber & CLI::Range(0.0, 1e6))
       ->capture_default_str();
   return helix::cli::run_command_line(app, argc, argv, "helixd", [&] {
     if (sim_time && (script_file.empty() || ticks == 0)) {
@@ -244,6 +247,9 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("--script/--ticks", "only with --sim-time");
     }
     const helix::config::DaemonConfig config = helix::config::load_daemon_config(config_file);
+#ifdef HELIX_HAVE_DDS
+    helix::dds::show_fast_dds_log(dds_log);
+#endif
     install_signal_handlers();
     // A file size limit (ulimit -f) must fail the log's writes (EFBIG: counted, reported), not
     // kill the daemon with SIGXFSZ.

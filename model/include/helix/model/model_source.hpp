@@ -11,8 +11,9 @@
 namespace helix::config {
 
 struct ModelSource {
-  // kByContent: a URDF starts with '<', anything else is helix's YAML. kYaml, kUrdf: the file
-  // is read as that format whatever it holds (a file of the other one fails as malformed).
+  // kByContent: a file named *.urdf or starting with '<' is a URDF, anything else helix's YAML.
+  // kYaml, kUrdf: the file is read as that format whatever it holds (a file of the other one
+  // fails as malformed).
   enum class Format { kByContent, kYaml, kUrdf };
 
   std::string file;         // YAML or URDF

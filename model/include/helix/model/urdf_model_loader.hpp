@@ -35,7 +35,8 @@ namespace helix::config {
 RobotDescription load_urdf_model(const std::string& file, const std::string& base_link,
                                  const std::string& tip_link);
 
-// True when the file's first non-blank character is '<': an XML (URDF) file, not helix's YAML.
+// True when the file is named *.urdf or its first non-blank character is '<': a URDF (XML) file,
+// not helix's YAML. By name first, so a .urdf that is not XML is told so rather than read as YAML.
 bool is_urdf_file(const std::string& file);
 
 }  // namespace helix::config

@@ -16,8 +16,10 @@
 // tick and kind: a tick where two joints exceed the velocity limit counts once.
 //
 // Rounding: the third backward difference of positions near 3 rad carries about 3e-6 rad/s^3
-// at 1 kHz (4e-10 of a 7500 rad/s^3 limit), so a value counts only above limit * (1 +
-// relative_tolerance), 1e-9 by default; "at rest" means below relative_tolerance * limit.
+// at 1 kHz (4e-10 of a 7500 rad/s^3 limit, but more than all of the 0.0075 rad/s^3 a speed scale
+// of 0.01 leaves), so a value counts only above limit * (1 + relative_tolerance), 1e-9 by
+// default, plus the rounding its difference may carry (DifferenceRounding): a value at its limit
+// is inside it however small the limit. "At rest" means below relative_tolerance * limit.
 //
 // Real-time safe: fixed-size, no allocation, no exceptions. Preconditions (set-up): positive
 // limits and period.
@@ -25,9 +27,33 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace helix {
+
+// The rounding a k-th backward difference of commanded positions may carry (k = 0: the position
+// itself): each position near q is rounded by up to eps |q|, so the k-th difference errs by up to
+// 2^k eps |q| / dt^k. Allowed: eight times that, with |q| taken as at least 1. One rule for every
+// check of a commanded stream (Franka's, the trajectories' before they run), so what one passes
+// the other passes.
+class DifferenceRounding {
+ public:
+  explicit DifferenceRounding(double dt) {
+    for (int k = 0; k < 4; ++k) {
+      factor_[static_cast<size_t>(k)] =
+          8.0 * std::numeric_limits<double>::epsilon() * static_cast<double>(1 << k) / std::pow(dt, k);
+    }
+  }
+  // The allowance above a limit for the k-th difference (0..3) at position q.
+  double of(int k, double q) const { return factor_[static_cast<size_t>(k)] * std::max(std::abs(q), 1.0); }
+  double factor(int k) const { return factor_[static_cast<size_t>(k)]; }
+
+ private:
+  std::array<double, 4> factor_{};
+};
 
 template <int N>
 class FrankaSignalCheck {
@@ -52,7 +78,7 @@ class FrankaSignalCheck {
 
   FrankaSignalCheck(const Vec& v_max, const Vec& a_max, const Vec& j_max, double period_s,
                     double relative_tolerance = 1e-9)
-      : v_max_(v_max), a_max_(a_max), j_max_(j_max), dt_(period_s), tolerance_(relative_tolerance) {
+      : v_max_(v_max), a_max_(a_max), j_max_(j_max), dt_(period_s), tolerance_(relative_tolerance), rounding_(period_s) {
     reset(Vec::Zero());
   }
 
@@ -118,9 +144,12 @@ class FrankaSignalCheck {
     s.velocity_ratio = (s.dq.cwiseAbs().array() / v_max_.array()).maxCoeff();
     s.acceleration_ratio = (s.ddq.cwiseAbs().array() / a_max_.array()).maxCoeff();
     s.jerk_ratio = (dddq.cwiseAbs().array() / j_max_.array()).maxCoeff();
-    s.velocity = !(s.velocity_ratio <= 1.0 + tolerance_);  // NaN counts as a violation
-    s.acceleration = !(s.acceleration_ratio <= 1.0 + tolerance_);
-    s.jerk = !(s.jerk_ratio <= 1.0 + tolerance_);
+    // Within limit * (1 + tolerance) plus the rounding; a NaN compares false: a violation.
+    const Eigen::Array<double, N, 1> Q = q_cmd.cwiseAbs().array().max(1.0);
+    const double loose = 1.0 + tolerance_;
+    s.velocity = !(s.dq.cwiseAbs().array() <= v_max_.array() * loose + rounding_.factor(1) * Q).all();
+    s.acceleration = !(s.ddq.cwiseAbs().array() <= a_max_.array() * loose + rounding_.factor(2) * Q).all();
+    s.jerk = !(dddq.cwiseAbs().array() <= j_max_.array() * loose + rounding_.factor(3) * Q).all();
     return s;
   }
 
@@ -129,6 +158,7 @@ class FrankaSignalCheck {
   Vec v_max_, a_max_, j_max_;
   double dt_;
   double tolerance_;
+  DifferenceRounding rounding_;
   Vec q_, dq_, ddq_;
   Counts counts_;
   Peaks peaks_;

@@ -54,6 +54,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "helix/planners/franka_signal_check.hpp"
 #include "helix/planners/jerk_limited_profile.hpp"
 #include "helix/planners/jerk_limited_trajectory.hpp"
 
@@ -216,6 +217,12 @@ class JointTrajectory {
     if (!planned_) return fail(TrajectoryStatus::kNotPlanned);
     if (!(dt > 0.0) || !std::isfinite(dt)) return fail(TrajectoryStatus::kInvalidLimits);
     constexpr double kTolerance = 1.0 + 1e-9;
+    // A value at its limit is inside it: on top of the relative tolerance, the rounding its
+    // backward difference may carry (DifferenceRounding, the rule Franka's check here applies),
+    // which at --speed 0.01 is more than all of the jerk limit, and by which the sampled path
+    // may pass a waypoint that sits on the range's end. A NaN compares false: refused.
+    const DifferenceRounding rounding(dt);
+    const auto slack = [&](const Vec& q, int i, int k) { return rounding.of(k, q(i)); };
     const double T = duration();
     if (!(T / dt <= kMaxCheckTicks)) return fail(TrajectoryStatus::kTooLong, count_ - 1, -1, T / dt, kMaxCheckTicks);
     const long ticks = static_cast<long>(std::ceil(T / dt - 1e-9));
@@ -241,21 +248,21 @@ class JointTrajectory {
         return r;
       };
       for (int i = 0; i < N; ++i) {
-        if (!(x.q(i) >= q_min(i))) return refuse(TrajectoryStatus::kPositionLimitExceeded, i, x.q(i), q_min(i));
-        if (!(x.q(i) <= q_max(i))) return refuse(TrajectoryStatus::kPositionLimitExceeded, i, x.q(i), q_max(i));
+        if (!(x.q(i) >= q_min(i) - slack(x.q, i, 0))) return refuse(TrajectoryStatus::kPositionLimitExceeded, i, x.q(i), q_min(i));
+        if (!(x.q(i) <= q_max(i) + slack(x.q, i, 0))) return refuse(TrajectoryStatus::kPositionLimitExceeded, i, x.q(i), q_max(i));
       }
       for (int i = 0; i < N; ++i) {
-        if (!(std::abs(dq(i)) <= limits.v_max(i) * kTolerance)) {
+        if (!(std::abs(dq(i)) <= limits.v_max(i) * kTolerance + slack(x.q, i, 1))) {
           return refuse(TrajectoryStatus::kVelocityLimitExceeded, i, dq(i), limits.v_max(i));
         }
       }
       for (int i = 0; i < N; ++i) {
-        if (!(std::abs(ddq(i)) <= limits.a_max(i) * kTolerance)) {
+        if (!(std::abs(ddq(i)) <= limits.a_max(i) * kTolerance + slack(x.q, i, 2))) {
           return refuse(TrajectoryStatus::kAccelerationLimitExceeded, i, ddq(i), limits.a_max(i));
         }
       }
       for (int i = 0; i < N; ++i) {
-        if (!(std::abs(dddq(i)) <= limits.j_max(i) * kTolerance)) {
+        if (!(std::abs(dddq(i)) <= limits.j_max(i) * kTolerance + slack(x.q, i, 3))) {
           return refuse(TrajectoryStatus::kJerkLimitExceeded, i, dddq(i), limits.j_max(i));
         }
       }

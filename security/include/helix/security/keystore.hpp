@@ -25,8 +25,8 @@ inline constexpr const char* kDaemonName = "helixd";
 
 struct KeystoreOptions {
   std::string topic_prefix = "helix";
-  int days = 365;      // identity certificates and permissions grants
-  int ca_days = 3650;  // the two CAs
+  int days = 365;            // identity certificates and permissions grants (validity_for_days)
+  int ca_days = 3650;        // the two CAs (the same range)
   std::string base_profile;  // the transport settings the profiles copy (absolute path)
   std::string base_profile_name = "helix_loopback";
 };

@@ -14,7 +14,13 @@ struct x509_st;
 
 namespace helix::security {
 
-using TimePoint = std::chrono::system_clock::time_point;
+// Whole seconds, as certificates and permissions documents keep time. system_clock's own
+// time_point counts nanoseconds in 64 bits and ends in 2262, long before a certificate can.
+using TimePoint = std::chrono::sys_seconds;
+TimePoint current_time();
+
+// The last second a certificate can be valid: X.509's GeneralizedTime ends with year 9999.
+inline constexpr TimePoint kLastValidTime{std::chrono::seconds(253402300799)};  // 9999-12-31T23:59:59Z
 
 // t in UTC through strftime's `format` ("%Y-%m-%d" and the like): one helper for the dates
 // the keystore writes into documents and prints.
@@ -25,8 +31,17 @@ struct Validity {
   TimePoint not_after;
 };
 
-// Validity from `now` (less a minute of clock skew between hosts) for `days`.
-Validity validity_for_days(int days, TimePoint now = std::chrono::system_clock::now());
+// The most days of validity from `now` that end by kLastValidTime.
+int max_validity_days(TimePoint now = current_time());
+
+// Validity from `now` (less a minute of clock skew between hosts) for `days`. InputError naming
+// `field` unless days is 1..max_validity_days(now).
+Validity validity_for_days(int days, TimePoint now = current_time(), const std::string& field = "--days");
+
+// A number of days as given on the command line: a decimal integer in the range
+// validity_for_days accepts, else InputError naming `field` with the text as given.
+int parse_validity_days(const std::string& text, const std::string& field = "--days",
+                        TimePoint now = current_time());
 
 // The subject of every helix certificate: O=helix, OU=<unit>, CN=<common_name>.
 struct Subject {
@@ -78,7 +93,8 @@ Certificate issue_certificate(const Certificate& ca, const PrivateKey& ca_key,
 std::string to_pem(const PrivateKey& key);  // PKCS#8, unencrypted: the file is mode 0600
 std::string to_pem(const Certificate& certificate);
 
-// From PEM files; InputError(file) when unreadable or not that kind of object.
+// From PEM files; InputError(file) when unreadable or not that kind of object, and for a key
+// whose private and public halves are not one key pair (EVP_PKEY_check).
 PrivateKey read_private_key(const std::string& file);
 Certificate read_certificate(const std::string& file);
 
@@ -94,7 +110,7 @@ bool key_matches(const Certificate& certificate, const PrivateKey& key);
 // Empty when `certificate` chains to `ca` and is valid at `at`; else OpenSSL's reason
 // ("certificate has expired", "unable to get local issuer certificate", ...).
 std::string verification_problem(const Certificate& certificate, const Certificate& ca,
-                                 TimePoint at = std::chrono::system_clock::now());
+                                 TimePoint at = current_time());
 
 // S/MIME (multipart/signed, SHA-256, detached, text/plain) of `text`, signed by `signer`.
 std::string smime_sign(const std::string& text, const Certificate& signer, const PrivateKey& key);

@@ -33,9 +33,21 @@ bool uses_security(const Properties& properties);
 // profile.
 Properties read_profile_properties(const std::string& profile_file, const std::string& profile_name);
 
+// What others than its owner may do with a keystore file. A private key: nothing (0600 or
+// stricter, as ssh wants its keys). Any other file, and the folders: read, never write, since
+// whoever may replace a profile, certificate or signed document can name their own CA.
+enum class FileKind { kPrivateKey, kFile, kFolder };
+
+// Throws InputError(path, 0, "", the reason, the mode and the chmod that fixes it) when others
+// may do more with `path` than `kind` allows, or when its mode cannot be read.
+void check_permissions(const std::string& path, FileKind kind);
+
 // Checks the properties Fast DDS will use; throws InputError(profile_file, line of the
-// property in the file when found, property name, problem). `now` decides expiry.
+// property in the file when found, property name, problem). `now` decides expiry. Last, the
+// permissions (check_permissions) of the profile, of the files it names and of every folder
+// from them up to the one they all share (the keystore folder for a keystore's profile):
+// InputError(that path).
 ParticipantIdentity check_security_properties(const Properties& properties, const std::string& profile_file,
-                                              TimePoint now = std::chrono::system_clock::now());
+                                              TimePoint now = current_time());
 
 }  // namespace helix::security
