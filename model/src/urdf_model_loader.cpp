@@ -136,7 +136,7 @@ void check_axis_and_origin(const std::string& file, const tinyxml2::XMLElement& 
   const std::vector<double> a = numbers_of(axis, "xyz");
   if (a.size() == 3) {
     const double squared = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
-    if (squared == 0.0) {
+    if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0) {
       throw InputError(file, axis->GetLineNum(), joint_field(name, "axis"), "a zero axis (xyz must give a direction)");
     }
     if (!std::isfinite(squared) || squared < 1e-18) {
