@@ -193,5 +193,26 @@ TEST(ControllerLinear, PreemptionMidLineStaysWithinFrankasChecks) {
   EXPECT_LE((T_end.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm(), 0.1e-3);
 }
 
+// The same line twice: the second starts where the first ended, a fraction of a micrometre from
+// its goal. Its one-tick path once carried the whole null-space drift of joint 7 (joint 1 at
+// 3366 times its jerk limit: refused "joints_too_slow"); now it completes, and the whole stream
+// passes Franka's checks.
+TEST(ControllerLinear, TheSameLineAgainCompletesWithoutMoving) {
+  const config::DaemonConfig config = config_starting_at(vec(kStart));
+  const ArmModel<7> model = make_arm_model<7>(config.robot, config.tool);
+  Mat4 goal = Mat4::Identity();
+  goal.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(45.0 * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(M_PI, Vec3::UnitX()))
+                                   .toRotationMatrix();
+  goal.topRightCorner<3, 1>() = Vec3(0.4, -0.1, 0.4);
+  LinearRun r(config, {{5, linear_to(1, goal)}, {4000, linear_to(2, goal)}, {5000, linear_to(3, goal)}}, 6000);
+  r.run();
+  for (uint32_t id : {1u, 2u, 3u}) {
+    EXPECT_EQ(reply_kinds(r.io, id).back(), ReplyKind::kCompleted) << id << ": " << last_reason(r.io, id);
+  }
+  EXPECT_EQ(signal_violations(r, vec(kStart)), 0);
+  const Mat4 T_end = fk(model, vec(r.recorder.records.back().q_cmd));
+  EXPECT_LE((T_end.topRightCorner<3, 1>() - goal.topRightCorner<3, 1>()).norm(), 0.1e-3);
+}
+
 }  // namespace
 }  // namespace helix::runtime
