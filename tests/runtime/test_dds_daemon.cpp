@@ -295,7 +295,8 @@ TEST(HelixdOverDds, RejectionsCarryTheDaemonsReasonAndANonZeroExit) {
 
   r = run_command(kBin + "/helixctl --domain 169 --prefix nobody --timeout 1 status");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.output.find("no helixd answered on domain 169 prefix nobody within 1 s"),
+  EXPECT_NE(r.output.find("no helixd answered on domain 169 prefix nobody within 1 s (a secure daemon refuses "
+                          "unauthenticated clients: give --profile)"),
             std::string::npos)
       << r.output;
   EXPECT_TRUE(daemon.running());

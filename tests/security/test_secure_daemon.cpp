@@ -291,6 +291,12 @@ TEST(SecureHelixd, TheOperatorMovesTheArmTheObserverOnlyWatches) {
   r = run_command(arm.ctl("obs", "status"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("state "), std::string::npos) << r.output;
+  // The keystore's profile.xml holds one participant profile: --profile alone names it.
+  std::string without_name = arm.ctl("obs", "status");
+  without_name.replace(without_name.find(" --profile-name helix_secure"), 28, "");
+  r = run_command(without_name);
+  EXPECT_EQ(r.exit_code, 0) << without_name << "\n" << r.output;
+  EXPECT_NE(r.output.find("state "), std::string::npos) << r.output;
 
   // The observer may not create a motion_request writer: refused before anything is sent.
   r = run_command(arm.ctl("obs", "move-joints --deg 0 0 0 -90 0 90 0"));
@@ -355,7 +361,10 @@ TEST(SecureHelixd, APlainParticipantSeesNothingAndGetsNoAnswer) {
 
   const CommandResult r = run_command(arm.plain_ctl(kTargetArguments, 3));
   EXPECT_EQ(r.exit_code, 3) << r.output;
+  // DDS tells the plain client nothing of the refusal: the message names the likely cause.
   EXPECT_NE(r.output.find("no helixd answered"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(a secure daemon refuses unauthenticated clients: give --profile)"), std::string::npos)
+      << r.output;
   EXPECT_TRUE(near(arm.joints(), kStart)) << text(arm.joints());
   EXPECT_TRUE(daemon.running());
 }

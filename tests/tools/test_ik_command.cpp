@@ -97,10 +97,23 @@ TEST(IkCommand, BadLineIsNamedAndExitIsNonZero) {
   EXPECT_NE(short_line.stderr_text.find("expected 16 numbers"), std::string::npos) << short_line.stderr_text;
 }
 
-TEST(IkCommand, WithoutBatchItSaysSo) {
-  const IkRun run = run_ik("", "");
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.stderr_text.find("--batch"), std::string::npos) << run.stderr_text;
+// One target on the command line gets the answer line --batch gives it; neither is a mistake
+// that says what to give.
+TEST(IkCommand, OneTargetOnTheCommandLineIsAnsweredAsABatchLine) {
+  std::string target = kReachable;
+  target.pop_back();  // the newline
+  const IkRun one = run_ik(target, "");
+  const IkRun batch = run_ik("--batch", kReachable);
+  ASSERT_EQ(one.exit_code, 0) << one.stderr_text;
+  ASSERT_EQ(one.lines.size(), 1u);
+  EXPECT_EQ(one.lines, batch.lines);
+  EXPECT_EQ(fields(one.lines[0])[0], "ok");
+  const IkRun none = run_ik("", "");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.stderr_text.find("'T': expected 16 numbers (T row-major), got 0; or --batch"), std::string::npos)
+      << none.stderr_text;
+  const IkRun both = run_ik("--batch " + target, kReachable);
+  EXPECT_EQ(both.exit_code, 2);
 }
 
 }  // namespace

@@ -122,7 +122,7 @@ TEST_F(PlotCommand, ReachIterationsFromATrace) {
   expect_images("reach");
   const std::string json = read(dir_ / "reach.json");
   EXPECT_NE(json.find("\"iteration\": 5"), std::string::npos);
-  EXPECT_NE(json.find("\"goal\": [0.75, 0, 0.29999999999999999]"), std::string::npos) << json.substr(0, 300);
+  EXPECT_NE(json.find("\"goal\": [0.75, 0, 0.3]"), std::string::npos) << json.substr(0, 300);
   // The sample's tip column was written from fk: the recomputed arm agrees with it.
   EXPECT_NE(json.find("\"tip_mismatch_m\": "), std::string::npos);
 }

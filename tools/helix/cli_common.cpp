@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <istream>
@@ -7,8 +8,8 @@
 #include <sstream>
 
 #include "config/data_files.hpp"
-#include "helix/quoted_token.hpp"
 #include "helix/model/model_source.hpp"
+#include "helix/quoted_token.hpp"
 
 namespace helix::cli {
 
@@ -74,7 +75,15 @@ void for_each_batch_line(std::istream& in, size_t expected_count, const std::str
 
 std::string format_number(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value == 0.0 ? 0.0 : value);  // no "-0"
+  // The shortest digits that read back as this double: 2.151503, not 2.1515029999999999.
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value == 0.0 ? 0.0 : value);  // no "-0"
+  if (error != std::errc()) return "nan";  // not reached: 32 characters hold any double
+  return std::string(buffer, end);
+}
+
+std::string format_ratio(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
   return buffer;
 }
 

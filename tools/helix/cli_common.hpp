@@ -58,8 +58,11 @@ void with_arm_model(const RobotDescription& robot, const std::string& tool, Fn&&
 void for_each_batch_line(std::istream& in, size_t expected_count, const std::string& what,
                          const std::function<void(int, const std::vector<double>&)>& fn);
 
-// Full precision (17 significant digits: a double round-trips through the text).
+// Full precision: the shortest digits that read back as the same double (2.151503, 0.3).
 std::string format_number(double value);
+// A ratio for a reader, to 3 significant digits ("peaks 1 1 0.864 of the limits"): whether a
+// limit was kept is the counts' to say, not the sixteenth digit.
+std::string format_ratio(double value);
 // Numbers joined by single spaces.
 std::string join_numbers(const double* values, size_t count);
 

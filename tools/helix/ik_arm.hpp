@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "helix/planners/ik_analytic.hpp"
@@ -22,6 +23,7 @@ struct IkCommandOptions {
   ModelOptions model;
   std::string method = "best";
   std::vector<double> seed;
+  std::vector<double> T;  // one target from the command line (without --batch)
   bool batch = false;
   std::optional<double> q7;
   bool all = false;
@@ -43,17 +45,18 @@ inline Mat4 target_from(const std::vector<double>& values) {
 }
 
 template <int N, typename Solver>
-void solve_lines(Solver& solver, const JointVector<N>& q_seed) {
-  for_each_batch_line(std::cin, 16, "T", [&](int, const std::vector<double>& values) {
+void solve_lines(std::istream& in, Solver& solver, const JointVector<N>& q_seed) {
+  for_each_batch_line(in, 16, "T", [&](int, const std::vector<double>& values) {
     print_result<N>(solver.solve(target_from(values), q_seed));
     std::fflush(stdout);  // a failing later line must not hide the answers before it
   });
 }
 
 template <int N>
-void solve_lines_analytic(const IkAnalytic<N>& ik, const IkCommandOptions& o, const JointVector<N>& q_seed) {
+void solve_lines_analytic(std::istream& in, const IkAnalytic<N>& ik, const IkCommandOptions& o,
+                          const JointVector<N>& q_seed) {
   const double q7 = o.q7 ? *o.q7 : (ik.free_joint() >= 0 ? q_seed(ik.free_joint()) : 0.0);
-  for_each_batch_line(std::cin, 16, "T", [&](int, const std::vector<double>& values) {
+  for_each_batch_line(in, 16, "T", [&](int, const std::vector<double>& values) {
     const Mat4 T_sd = target_from(values);
     AnalyticBranchSet<N> set;
     if (o.all || o.q7) ik.solve(T_sd, q7, q_seed, set);
@@ -107,6 +110,9 @@ void run_ik(const IkCommandOptions& o, const ArmModel<N>& model) {
     const std::vector<double> q = joint_values(o.seed, N, false, "--seed");
     for (int i = 0; i < N; ++i) q_seed(i) = q[static_cast<size_t>(i)];
   }
+  // One target from the command line is read as a batch of one line: the same answer line.
+  std::istringstream given(join_numbers(o.T.data(), o.T.size()));
+  std::istream& in = o.batch ? std::cin : given;
   if (o.method != "analytic" && (o.all || o.q7)) {
     throw InputError("<command line>", 0, o.all ? "--all" : "--q7", "only with --method analytic");
   }
@@ -120,22 +126,22 @@ void run_ik(const IkCommandOptions& o, const ArmModel<N>& model) {
       throw InputError("<command line>", 0, "--q7", "this arm has no free joint (six joints)");
     }
     if (o.q7 && !std::isfinite(*o.q7)) throw InputError("<command line>", 0, "--q7", "not a finite number");
-    solve_lines_analytic<N>(ik, o, q_seed);
+    solve_lines_analytic<N>(in, ik, o, q_seed);
   } else if (o.method == "newton") {
     IkNewton<N> solver(model);
-    solve_lines<N>(solver, q_seed);
+    solve_lines<N>(in, solver, q_seed);
   } else if (o.method == "transpose") {
     IkTranspose<N> solver(model);
-    solve_lines<N>(solver, q_seed);
+    solve_lines<N>(in, solver, q_seed);
   } else if (o.method == "redundancy") {
     IkRedundancy<N> solver(model);
-    solve_lines<N>(solver, q_seed);
+    solve_lines<N>(in, solver, q_seed);
   } else if (o.method == "dls") {
     IkDls<N> solver(model);
-    solve_lines<N>(solver, q_seed);
+    solve_lines<N>(in, solver, q_seed);
   } else {
     IkBest<N> solver(model);
-    solve_lines<N>(solver, q_seed);
+    solve_lines<N>(in, solver, q_seed);
   }
 }
 

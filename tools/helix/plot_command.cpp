@@ -201,10 +201,11 @@ void register_plot_command(CLI::App& app) {
 
   auto tp = std::make_shared<TrajPlotOptions>();
   CLI::App* traj = plot->add_subcommand(
-      "traj", "a `helix traj --csv` motion: each joint's velocity, acceleration and jerk (backward differences, "
-              "as the arm computes them) against the model's limits");
+      "traj", "a `helix traj --csv` motion or a helixd --log run (its commanded qcmd columns): each joint's "
+              "velocity, acceleration and jerk (backward differences, as the arm computes them) against the model's "
+              "limits");
   add_render_options(*traj, tp->render);
-  traj->add_option("--csv", tp->csv, "CSV written by helix traj --csv")->required();
+  traj->add_option("--csv", tp->csv, "CSV written by helix traj --csv or helixd --log")->required();
   traj->callback([tp] { run_traj_plot(*tp); });
 
   auto pp = std::make_shared<PathPlotOptions>();

@@ -144,7 +144,7 @@ int run_motion(const TrajOptions& o, const ArmModel<N>& model, const OtgLimits<N
   std::printf("check velocity %lld acceleration %lld jerk %lld start %lld end %lld (peaks %s %s %s of the limits)\n",
               static_cast<long long>(c.velocity), static_cast<long long>(c.acceleration),
               static_cast<long long>(c.jerk), static_cast<long long>(c.start), static_cast<long long>(c.end),
-              format_number(p.velocity).c_str(), format_number(p.acceleration).c_str(), format_number(p.jerk).c_str());
+              format_ratio(p.velocity).c_str(), format_ratio(p.acceleration).c_str(), format_ratio(p.jerk).c_str());
   return c.total() == 0 ? kExitDone : kExitFailed;
 }
 

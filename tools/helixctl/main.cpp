@@ -84,8 +84,11 @@ std::string no_daemon_message(const Options& o) {
   return text;
 }
 
-int fail_no_daemon(const Options& o) {
-  std::cerr << "helixctl: " << no_daemon_message(o) << "\n";
+// A client without DDS Security meets a secure helixd in silence (DDS lets it know nothing of
+// the refused handshake): the message names that cause too.
+int fail_no_daemon(const Options& o, const helix::dds::DdsParticipant& participant) {
+  std::cerr << "helixctl: " << no_daemon_message(o)
+            << (participant.identity() ? "" : " (a secure daemon refuses unauthenticated clients: give --profile)") << "\n";
   return kExitNoDaemon;
 }
 
@@ -247,7 +250,7 @@ int send_request(const MotionRequest& request, const Options& o) {
   DdsClient client(participant);
   client.set_interrupt(&g_interrupted);
   const Seconds timeout(o.timeout_s);
-  if (!client.wait_for_daemon(timeout)) return client.interrupted() ? interrupted_exit() : fail_no_daemon(o);
+  if (!client.wait_for_daemon(timeout)) return client.interrupted() ? interrupted_exit() : fail_no_daemon(o, participant);
   if (const int daemons = client.daemons_matched(); daemons > 1) {
     // Two daemons on one domain and prefix would both execute the request.
     std::cerr << "helixctl: " << daemons << " daemons answer on domain " << o.dds.domain_id << " prefix "
@@ -337,7 +340,7 @@ int show_state(const Options& o) {
   while (!g_interrupted.load()) {
     if (!client.next_state(state, stamp, timeout)) {
       if (client.interrupted()) break;
-      if (printed == 0) return fail_no_daemon(o);
+      if (printed == 0) return fail_no_daemon(o, participant);
       std::cerr << "helixctl: joint_state stopped for " << o.timeout_s << " s\n";
       return kExitNoDaemon;
     }
@@ -357,7 +360,7 @@ int show_status(const Options& o) {
   ControllerStatus s;
   helix::dds::BridgeCounters counters;
   if (!client.next_status(s, counters, Seconds(o.timeout_s))) {
-    return client.interrupted() ? interrupted_exit() : fail_no_daemon(o);
+    return client.interrupted() ? interrupted_exit() : fail_no_daemon(o, participant);
   }
   const std::string fault = helix::dds::reason_text(s.fault_reason);
   std::printf("state %s\n", helix::dds::to_string(s.state));

@@ -16,6 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
+from mpl_toolkits.mplot3d import proj3d  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 plt.rcParams.update({"font.size": 10, "axes.titlesize": 11, "legend.fontsize": 9,
@@ -69,6 +70,32 @@ def draw_triad(ax, origin, R, length, width, label=None, alpha=1.0):
                 ha="center", va="top")
 
 
+def place_labels(fig, ax, labels, reserved, **style):
+    """Draws 3D-anchored labels where they overlap no other label: each at its anchor's place on
+    the picture, or moved by the smallest screen offset that clears the others by 22 pixels (joint
+    origins that coincide or sit behind one another stacked their labels). `reserved`: anchors
+    of labels already drawn (the frames'). Call once the view and the limits are set."""
+    fig.canvas.draw()
+
+    def screen(p):
+        x, y, _ = proj3d.proj_transform(p[0], p[1], p[2], ax.get_proj())
+        return ax.transData.transform((x, y))
+
+    placed = [screen(p) for p in reserved]
+    offsets = [(0, 0)] + [(dx * r, dy * r) for r in (16, 32, 48) for dx, dy in
+                          ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (-1, 1), (1, -1), (-1, -1))]
+    to_axes = ax.transAxes.inverted()
+    for text, anchor in labels:
+        at = screen(anchor)
+        for dx, dy in offsets:
+            candidate = (at[0] + dx, at[1] + dy)
+            if all(math.hypot(candidate[0] - q[0], candidate[1] - q[1]) >= 22 for q in placed):
+                break
+        placed.append(candidate)
+        x, y = to_axes.transform(candidate)
+        ax.text2D(x, y, text, transform=ax.transAxes, ha="center", va="center", **style)
+
+
 def arm_points(arm):
     return [arm["base"]["origin"]] + [j["origin"] for j in arm["joints"]] + [arm["tool"]["origin"]]
 
@@ -116,6 +143,7 @@ def plot_robot(d, prefix):
 
     draw_links(ax, arm)
     pts = arm_points(arm)
+    screw_labels = []
     for i, j in enumerate(arm["joints"]):
         o = j["origin"]
         draw_triad(ax, o, j["R"], 0.07, 1.5)
@@ -124,9 +152,7 @@ def plot_robot(d, prefix):
                   linewidth=2.0, arrow_length_ratio=0.25)
         tip = add(o, w, 0.19)
         pts.append(tip)
-        # Coinciding origins (A1/A2, A5/A6) would stack their labels: shift every other one.
-        ax.text(tip[0], tip[1], tip[2] + (0.02 if i % 2 else -0.02), f"{letter}{i + 1}",
-                color=SCREW_COLOUR, fontsize=10, fontweight="bold")
+        screw_labels.append((f"{letter}{i + 1}", tip))
     base, tool = arm["base"], arm["tool"]
     draw_triad(ax, base["origin"], base["R"], 0.12, 3.0, "{s} base")
     draw_triad(ax, tool["origin"], tool["R"], 0.12, 3.0, "{b} tool")
@@ -136,6 +162,8 @@ def plot_robot(d, prefix):
     set_equal_3d(ax, pts)
     label_axes(ax, frame)
     ax.view_init(elev=22, azim=-62)
+    frame_labels = [(f["origin"][0], f["origin"][1], f["origin"][2] - 0.03) for f in (base, tool)]
+    place_labels(fig, ax, screw_labels, frame_labels, color=SCREW_COLOUR, fontsize=10, fontweight="bold")
 
     handles = [Line2D([], [], color=LINK_COLOUR, linewidth=4, marker="o", label="links between joint origins"),
                Line2D([], [], color=SCREW_COLOUR, linewidth=2,
@@ -346,14 +374,17 @@ def plot_compare(d, prefix):
 # ---- traj: a motion's velocity, acceleration and jerk against the limits ------------------------------
 
 def plot_traj(d, prefix):
-    fig, axes = plt.subplots(3, 1, figsize=(10, 9.5), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(12, 9.5), sharex=True)
     t = d["t"]
     cmap = plt.get_cmap("tab10")
     rows = (("velocity", "velocity / v_max", "v_max"), ("acceleration", "acceleration / a_max", "a_max"),
             ("jerk", "jerk / j_max", "j_max"))
+    lines = []
     for ax, (key, label, limit) in zip(axes, rows):
         for k, j in enumerate(d["joints"]):
-            ax.plot(t, j[key], color=cmap(k % 10), linewidth=1.4, label=f"{j['name']} ({limit} {fmt(j[limit], 5)})")
+            line, = ax.plot(t, j[key], color=cmap(k % 10), linewidth=1.4)
+            if key == "velocity":
+                lines.append(line)
         for y in (-1.0, 1.0):
             ax.axhline(y, color="black", linestyle="--", linewidth=1.0)
         ax.set_ylabel(label)
@@ -361,33 +392,43 @@ def plot_traj(d, prefix):
         ax.grid(True, alpha=0.3)
     axes[0].text(0.995, 1.0, "limit", transform=axes[0].get_yaxis_transform(), ha="right", va="bottom")
     axes[2].set_xlabel("t (s)")
-    axes[0].legend(loc="lower left", ncol=4, fontsize=8)
+    # One legend for the three panels, beside them (inside, it hid the motion): each joint with
+    # its three limits, the units of the panels' ratios.
+    labels = [f"{j['name']}\nv_max {fmt(j['v_max'], 5)} rad/s\na_max {fmt(j['a_max'], 5)} rad/s²"
+              f"\nj_max {fmt(j['j_max'], 5)} rad/s³" for j in d["joints"]]
+    fig.legend(lines, labels, loc="center right", fontsize=8, labelspacing=1.1, frameon=False)
     peak = d["peak"]
     fig.suptitle(d["title"] + "\nbackward differences of the commanded positions, as the arm computes them; "
                  f"peaks {fmt(peak[0])}, {fmt(peak[1])}, {fmt(peak[2])} of the limits", fontsize=11)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 0.84, 1))
     save(fig, prefix)
 
 
 def plot_path(d, prefix):
     """The tool path of a helixd log in 3D, measured against commanded, and the measured tool's
     distance from the commanded path over time."""
-    fig = plt.figure(figsize=(11, 9))
-    ax = fig.add_subplot(2, 1, 1, projection="3d")
+    fig = plt.figure(figsize=(11, 10.5))
+    grid = fig.add_gridspec(2, 1, height_ratios=(1.6, 1.0), hspace=0.25)
+    ax = fig.add_subplot(grid[0], projection="3d")
+    ax.computed_zorder = False  # draw in the order given: the commanded path stays visible on top
     cmd = _arr(d["commanded"]).T
     meas = _arr(d["measured"]).T
-    ax.plot(cmd[0], cmd[1], cmd[2], color="black", linestyle="--", linewidth=1.2, label="commanded tool path")
-    ax.plot(meas[0], meas[1], meas[2], color="tab:blue", linewidth=1.6, label="measured tool path")
+    # The measured path wide and light, the commanded one thin and dark over it: where they
+    # coincide (within a fraction of a millimetre) both stay visible.
+    ax.plot(meas[0], meas[1], meas[2], color="tab:blue", linewidth=4.0, alpha=0.45, label="measured tool path", zorder=1)
+    ax.plot(cmd[0], cmd[1], cmd[2], color="black", linestyle="--", linewidth=1.0, label="commanded tool path", zorder=2)
     set_equal_3d(ax, [tuple(p) for p in d["commanded"]] + [tuple(p) for p in d["measured"]])
     label_axes(ax, "base")
+    ax.xaxis.labelpad = 10
+    ax.yaxis.labelpad = 10
     ax.legend(loc="upper left", fontsize=8)
-    dev = fig.add_subplot(2, 1, 2)
+    dev = fig.add_subplot(grid[1])
     dev.plot(d["t"], [1e3 * x for x in d["deviation_m"]], color="tab:red", linewidth=1.2)
     dev.set_xlabel("t (s)")
     dev.set_ylabel("distance from the commanded path (mm)")
     dev.grid(True, alpha=0.3)
     fig.suptitle(d["title"] + f"\nlargest distance {fmt(1e3 * d['max_deviation_m'])} mm", fontsize=11)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.08, right=0.97, top=0.93, bottom=0.06)
     save(fig, prefix)
 
 
