@@ -7,11 +7,10 @@
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <string_view>
-#include <tinyxml2.h>
 #include <vector>
 
 #include "helix/input_error.hpp"
+#include "helix/security/participant_profiles.hpp"
 
 namespace helix::dds {
 
@@ -32,35 +31,12 @@ void load_profile_file(const std::string& file) {
   loaded.insert(file);
 }
 
-// The participant profiles a Fast DDS XML file defines (<profiles><participant profile_name=...>),
-// in file order; empty when it is not XML (Fast DDS has said why by then).
-std::vector<std::string> participant_profiles(const std::string& file) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return {};
-  std::vector<std::string> names;
-  std::vector<const tinyxml2::XMLElement*> open{doc.RootElement()};
-  while (!open.empty()) {
-    const tinyxml2::XMLElement* e = open.back();
-    open.pop_back();
-    if (e == nullptr) continue;
-    const tinyxml2::XMLElement* parent = e->Parent() ? e->Parent()->ToElement() : nullptr;
-    if (std::string_view(e->Name()) == "participant" && parent != nullptr && std::string_view(parent->Name()) == "profiles" &&
-        e->Attribute("profile_name") != nullptr) {
-      names.emplace_back(e->Attribute("profile_name"));
-    }
-    for (const tinyxml2::XMLElement* child = e->LastChildElement(); child; child = child->PreviousSiblingElement()) {
-      open.push_back(child);
-    }
-  }
-  return names;
-}
-
 // The profile to create the participant from: the one named, except that the default name on a
 // file holding exactly one participant profile means that one (a keystore's profile.xml holds
 // one: --profile-name need not be typed every time).
 std::string chosen_profile(const DdsSettings& settings) {
   if (settings.profile_name != kDefaultProfileName) return settings.profile_name;
-  const std::vector<std::string> names = participant_profiles(settings.profile_file);
+  const std::vector<std::string> names = security::participant_profile_names(settings.profile_file);
   return names.size() == 1 ? names.front() : settings.profile_name;
 }
 

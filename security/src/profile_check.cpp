@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "helix/input_error.hpp"
+#include "helix/security/participant_profiles.hpp"
 #include "helix/security/secure_profile.hpp"
 
 namespace helix::security {
@@ -226,15 +227,33 @@ bool uses_security(const Properties& properties) {
                      [](const auto& p) { return p.first.rfind(property::kPrefix, 0) == 0; });
 }
 
+namespace {
+
+// The <participant> profiles of a profile file, in file order (the first of a chain of siblings).
+const XMLElement* first_participant_profile(const XMLDocument& doc) {
+  const XMLElement* root = doc.RootElement();
+  const XMLElement* profiles = root != nullptr ? root->FirstChildElement("profiles") : nullptr;
+  return profiles != nullptr ? profiles->FirstChildElement("participant") : nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string> participant_profile_names(const std::string& profile_file) {
+  XMLDocument doc;
+  if (doc.LoadFile(profile_file.c_str()) != tinyxml2::XML_SUCCESS) return {};
+  std::vector<std::string> names;
+  for (const XMLElement* p = first_participant_profile(doc); p != nullptr; p = p->NextSiblingElement("participant")) {
+    if (const char* name = p->Attribute("profile_name"); name != nullptr) names.emplace_back(name);
+  }
+  return names;
+}
+
 Properties read_profile_properties(const std::string& profile_file, const std::string& profile_name) {
   XMLDocument doc;
   if (doc.LoadFile(profile_file.c_str()) != tinyxml2::XML_SUCCESS) {
     throw InputError(profile_file, doc.ErrorLineNum(), "", std::string("not readable XML: ") + doc.ErrorStr());
   }
-  const XMLElement* root = doc.RootElement();
-  const XMLElement* profiles = root != nullptr ? root->FirstChildElement("profiles") : nullptr;
-  for (const XMLElement* p = profiles != nullptr ? profiles->FirstChildElement("participant") : nullptr; p != nullptr;
-       p = p->NextSiblingElement("participant")) {
+  for (const XMLElement* p = first_participant_profile(doc); p != nullptr; p = p->NextSiblingElement("participant")) {
     const char* name = p->Attribute("profile_name");
     if (name == nullptr || profile_name != name) continue;
     Properties properties;

@@ -264,16 +264,21 @@ TEST(HelixdLog, SimTimeLogThatCannotBeWrittenExitsNonZeroAndLeavesNoFile) {
   }
 }
 
-TEST(HelixdLog, SimTimeLogOverASymbolicLinkIsRefused) {
-  const std::string target = temp_path("sim-target.csv");
-  const std::string link = temp_path("sim-link.csv");
+// `helixd_run --log LINK`, LINK a symbolic link to a file: exit 2 naming the link, the file kept.
+void expect_log_over_a_link_refused(const std::string& tag, const std::string& helixd_run) {
+  const std::string target = temp_path(tag + "-target.csv");
+  const std::string link = temp_path(tag + "-link.csv");
   std::ofstream(target) << "kept\n";
   fs::create_symlink(target, link);
-  const std::string out = temp_path("sim-link.out");
-  const int status = run_shell(kBin + "/helixd --sim-time --script " + kDemo + " --ticks 10 --log " + link + " > " + out + " 2>&1");
+  const std::string out = temp_path(tag + "-link.out");
+  const int status = run_shell(helixd_run + " --log " + link + " > " + out + " 2>&1");
   EXPECT_EQ(status, 2) << read_file(out);
   EXPECT_NE(read_file(out).find(link + ": is a symbolic link; not replaced"), std::string::npos) << read_file(out);
   EXPECT_EQ(read_file(target), "kept\n");
+}
+
+TEST(HelixdLog, SimTimeLogOverASymbolicLinkIsRefused) {
+  expect_log_over_a_link_refused("sim", kBin + "/helixd --sim-time --script " + kDemo + " --ticks 10");
 }
 
 // A steady-clock helixd of its own (own DDS domain and prefix, so it meets no other test's
@@ -311,16 +316,7 @@ TEST(HelixdLog, SteadyClockWriteFailureIsCountedPrintedAndExitsNonZero) {
 }
 
 TEST(HelixdLog, SteadyClockLogOverASymbolicLinkIsRefused) {
-  const std::string target = temp_path("steady-target.csv");
-  const std::string link = temp_path("steady-link.csv");
-  std::ofstream(target) << "kept\n";
-  fs::create_symlink(target, link);
-  const std::string out = temp_path("steady-link.out");
-  const int status =
-      run_shell("timeout 60 " + kBin + "/helixd --config " + steady_config(174) + " --log " + link + " > " + out + " 2>&1");
-  EXPECT_EQ(status, 2) << read_file(out);
-  EXPECT_NE(read_file(out).find(link + ": is a symbolic link; not replaced"), std::string::npos) << read_file(out);
-  EXPECT_EQ(read_file(target), "kept\n");
+  expect_log_over_a_link_refused("steady", "timeout 60 " + kBin + "/helixd --config " + steady_config(174));
 }
 
 TEST(HelixdLog, SteadyClockLogRotatesAndEndsInAWholeRowAfterSigkill) {

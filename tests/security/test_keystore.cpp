@@ -629,17 +629,15 @@ TEST(HelixSecurityCommand, DaysPastTheX509RangeAreRefusedBeforeAnythingIsWritten
   const std::string before = date_in_days(100000);
   auto r = run_command(helix + "init --dir " + dir + " --operator alice --days 100000");
   const std::string after = date_in_days(100000);
+  // The day may turn between the two dates taken around the command: either one.
+  const auto says_valid_until = [&](const std::string& output, const std::string& phrase) {
+    return output.find(phrase + before) != std::string::npos || output.find(phrase + after) != std::string::npos;
+  };
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(r.output.find("certificates valid until " + before) != std::string::npos ||
-              r.output.find("certificates valid until " + after) != std::string::npos)
-      << before << "\n"
-      << r.output;
+  EXPECT_TRUE(says_valid_until(r.output, "certificates valid until ")) << before << "\n" << r.output;
   r = run_command(helix + "check --profile " + dir + "/alice/profile.xml");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(r.output.find("certificate valid until " + before) != std::string::npos ||
-              r.output.find("certificate valid until " + after) != std::string::npos)
-      << before << "\n"
-      << r.output;
+  EXPECT_TRUE(says_valid_until(r.output, "certificate valid until ")) << before << "\n" << r.output;
 
   r = run_command(helix + "add --dir " + dir + " --observer bob --days 0");
   EXPECT_EQ(r.exit_code, 2) << r.output;
